@@ -235,12 +235,45 @@ pub fn point_angles_deg(points: usize) -> Vec<f64> {
         .collect()
 }
 
-/// The tension bracket of each step of a tension history in a layer's family.
-fn tension_brackets(family: &LayerStressFamily, tension_n: &[f32]) -> Vec<TensionBracket> {
+/// The tension bracket of each step of a tension history in a layer's family: each step's
+/// [`TensionBracket::locate`], bit for bit.
+pub(crate) fn tension_brackets(
+    family: &LayerStressFamily,
+    tension_n: &[f32],
+) -> Vec<TensionBracket> {
+    let tensions = &family.tensions_n[..];
+    let mut previous: Option<TensionBracket> = None;
     tension_n
         .iter()
-        .map(|&t| TensionBracket::locate(&family.tensions_n, t as f64))
+        .map(|&t| {
+            let b = match previous {
+                Some(p) => same_interior_bracket(tensions, p, t as f64)
+                    .unwrap_or_else(|| TensionBracket::locate(tensions, t as f64)),
+                None => TensionBracket::locate(tensions, t as f64),
+            };
+            previous = Some(b);
+            b
+        })
         .collect()
+}
+
+/// `locate(tensions, t)` when `t` falls strictly inside the tabulated range and in the
+/// interior bracket `p` again (the usual case along a history): tensions[lo] ≤ t <
+/// tensions[hi] with hi = lo + 1 (tensions strictly increasing) and t > tensions[0] is
+/// exactly where `locate` returns (lo, hi), with its weight expression; `None` otherwise
+/// (a NaN fails every comparison).
+#[inline(always)]
+fn same_interior_bracket(tensions: &[f64], p: TensionBracket, t: f64) -> Option<TensionBracket> {
+    let (lo, hi) = (p.lo, p.hi);
+    if hi != lo + 1 {
+        return None;
+    }
+    let (t_lo, t_hi) = (*tensions.get(lo)?, *tensions.get(hi)?);
+    (t_lo <= t && t < t_hi && t > tensions[0]).then(|| TensionBracket {
+        lo,
+        hi,
+        w: (t - t_lo) / (t_hi - t_lo),
+    })
 }
 
 /// Combine one point's per-case corner totals: annual damage per case and corner, the worst

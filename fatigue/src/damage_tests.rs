@@ -247,3 +247,56 @@ fn mirror_pairs_share_a_path_and_match_separate_runs() {
         }
     }
 }
+
+/// `tension_brackets` (which reuses the previous step's interior bracket when the tension is
+/// still in it) gives `TensionBracket::locate` of every step bit for bit: a random walk over
+/// the whole tabulated range and beyond (both clamped ends), steps exactly on each tabulated
+/// tension, and NaN.
+#[test]
+fn tension_brackets_are_locate_of_every_step() {
+    let t = table(&[layer()], &[0.0, 0.3e6, 0.5e6, 1.0e6], 19);
+    let family = LayerStressFamily::from_table(&t, "tensile", 0.0, 0.0).unwrap();
+    let mut seed: u64 = 9;
+    let mut x = 0.4e6f64;
+    let mut history: Vec<f32> = (0..20_000)
+        .map(|_| {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            x += ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.05e6;
+            x = x.clamp(-0.2e6, 1.2e6);
+            x as f32
+        })
+        .collect();
+    for (i, v) in [
+        0.0f32,
+        0.3e6,
+        0.5e6,
+        1.0e6,
+        f32::NAN,
+        0.3e6,
+        0.31e6,
+        0.0,
+        0.1e6,
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        history[1000 + 2 * i] = v;
+        history[5000 + i] = v;
+    }
+    let got = tension_brackets(&family, &history);
+    assert_eq!(got.len(), history.len());
+    let (mut interior, mut clamped) = (0, 0);
+    for (g, &t) in got.iter().zip(&history) {
+        let want = TensionBracket::locate(&family.tensions_n, t as f64);
+        assert_eq!(
+            (g.lo, g.hi, g.w.to_bits()),
+            (want.lo, want.hi, want.w.to_bits()),
+            "tension {t}"
+        );
+        interior += usize::from(want.hi == want.lo + 1);
+        clamped += usize::from(want.hi == want.lo);
+    }
+    assert!(interior > 1000 && clamped > 100, "{interior} {clamped}");
+}

@@ -23,7 +23,7 @@ pub struct DamageRule {
 impl DamageRule {
     /// The range that enters the S–N curve for a cycle: SCF·Δσ, then corrected for the
     /// cycle's (nominal) mean.
-    #[inline]
+    #[inline(always)]
     pub fn effective_range(&self, cycle: &Cycle) -> f64 {
         self.mean_stress_correction.equivalent_range(
             self.stress_concentration_factor * cycle.range,
@@ -33,7 +33,7 @@ impl DamageRule {
     }
 
     /// Damage of one counted cycle (or half cycle).
-    #[inline]
+    #[inline(always)]
     pub fn cycle_damage(&self, cycle: &Cycle) -> f64 {
         self.curve.damage(self.effective_range(cycle), cycle.count)
     }

@@ -29,11 +29,52 @@ pub(crate) struct CornerTotals {
     pub max_range: [f64; 4],
 }
 
-/// What the points of a block share, step by step.
+/// What the points of a block share, step by step: the curvatures, the mean stress, the
+/// tension weight w of each step's bracket, and the runs of steps in one bracket.
 struct SharedBlock {
     k1: Vec<f64>,
     k2: Vec<f64>,
     mean: Vec<f64>,
+    w: Vec<f64>,
+    runs: Vec<BracketRun>,
+}
+
+/// Consecutive steps `start..end` of a block whose tension lies in the same bracket
+/// (`lo`, `hi`): over a run each point's local bending coefficients are constant, so its
+/// corner stresses are an element-wise (vectorised) loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct BracketRun {
+    start: usize,
+    end: usize,
+    lo: usize,
+    hi: usize,
+}
+
+impl SharedBlock {
+    /// Fill the block with the steps of brackets `br` and curvatures `k1`, `k2` (f32, as
+    /// recorded), the mean stress of `model`'s layer at each step.
+    fn fill(&mut self, model: &PointStressModel, br: &[TensionBracket], k1: &[f32], k2: &[f32]) {
+        self.k1.clear();
+        self.k1.extend(k1.iter().map(|&x| x as f64));
+        self.k2.clear();
+        self.k2.extend(k2.iter().map(|&x| x as f64));
+        self.mean.clear();
+        self.mean.extend(br.iter().map(|b| model.mean_stress(b)));
+        self.w.clear();
+        self.w.extend(br.iter().map(|b| b.w));
+        self.runs.clear();
+        for (i, b) in br.iter().enumerate() {
+            match self.runs.last_mut() {
+                Some(r) if (r.lo, r.hi) == (b.lo, b.hi) => r.end = i + 1,
+                _ => self.runs.push(BracketRun {
+                    start: i,
+                    end: i + 1,
+                    lo: b.lo,
+                    hi: b.hi,
+                }),
+            }
+        }
+    }
 }
 
 /// A point's own per-step arrays of a block: its driving curvature, its friction stress,
@@ -128,6 +169,8 @@ fn run_points_in_blocks(
         k1: Vec::with_capacity(BLOCK),
         k2: Vec::with_capacity(BLOCK),
         mean: Vec::with_capacity(BLOCK),
+        w: Vec::with_capacity(BLOCK),
+        runs: Vec::new(),
     };
     let mut own = PointBlock {
         driving: Vec::with_capacity(BLOCK),
@@ -146,12 +189,7 @@ fn run_points_in_blocks(
     for start in (0..steps).step_by(BLOCK) {
         let end = (start + BLOCK).min(steps);
         let br = &brackets[start..end];
-        shared.k1.clear();
-        shared.k1.extend(k1[start..end].iter().map(|&x| x as f64));
-        shared.k2.clear();
-        shared.k2.extend(k2[start..end].iter().map(|&x| x as f64));
-        shared.mean.clear();
-        shared.mean.extend(br.iter().map(|b| first.mean_stress(b)));
+        shared.fill(first, br, &k1[start..end], &k2[start..end]);
         for (&(p, mirror), path) in pairs.iter().zip(paths.iter_mut()) {
             let m = &models[p];
             m.friction_slice(
@@ -161,13 +199,12 @@ fn run_points_in_blocks(
                 &mut own.driving,
                 &mut own.friction,
             );
-            count_block(m, br, &shared, &mut own, 1.0, &mut counters[p], |c, cy| {
+            count_block(m, &shared, &mut own, 1.0, &mut counters[p], |c, cy| {
                 sink(p, c, cy, &mut totals[p])
             });
             if let Some(q) = mirror {
                 count_block(
                     &models[q],
-                    br,
                     &shared,
                     &mut own,
                     -1.0,
@@ -188,46 +225,90 @@ fn run_points_in_blocks(
 
 /// One block of one point: each corner's stress history (mean + `sign`·friction ± normal
 /// ± transverse local bending, the expression and association of
-/// [`PointStressModel::corners`]) in one pass, then fed to the corner's rainflow counter.
+/// [`PointStressModel::corners`]) built run by run of the tension bracket, then fed to the
+/// corner's rainflow counter.
 #[inline(always)]
 fn count_block(
     m: &PointStressModel,
-    br: &[TensionBracket],
     shared: &SharedBlock,
     own: &mut PointBlock,
     sign: f64,
     rf: &mut [Rainflow; 4],
     mut sink: impl FnMut(usize, Cycle),
 ) {
-    let n = br.len();
-    let [c0, c1, c2, c3] = &mut own.corners;
-    for c in [&mut *c0, &mut *c1, &mut *c2, &mut *c3] {
+    let n = shared.k1.len();
+    for c in own.corners.iter_mut() {
         c.resize(n, 0.0);
     }
-    let inputs = br
-        .iter()
-        .zip(&shared.k1)
-        .zip(&shared.k2)
-        .zip(&shared.mean)
-        .zip(&own.friction);
-    let outputs = c0
-        .iter_mut()
-        .zip(c1.iter_mut())
-        .zip(c2.iter_mut())
-        .zip(c3.iter_mut());
-    for (((((b, &a1), &a2), &mean), &f), (((s0, s1), s2), s3)) in inputs.zip(outputs) {
-        let (ln, lt) = m.local_bending(b, [a1, a2]);
-        // sign·f is exact (±1), so mean + (−f) is the mirror point's base bit for bit; then
-        // (base ± ln) ± lt as in corner_stresses.
-        let base = mean + sign * f;
-        let (plus, minus) = (base + ln, base - ln);
-        *s0 = plus + lt;
-        *s1 = plus - lt;
-        *s2 = minus + lt;
-        *s3 = minus - lt;
+    let [c0, c1, c2, c3] = &mut own.corners;
+    for run in &shared.runs {
+        let r = run.start..run.end;
+        corners_over_run(
+            (m.local_per_curvature(run.lo), m.local_per_curvature(run.hi)),
+            sign,
+            RunInputs {
+                k1: &shared.k1[r.clone()],
+                k2: &shared.k2[r.clone()],
+                w: &shared.w[r.clone()],
+                mean: &shared.mean[r.clone()],
+                friction: &own.friction[r.clone()],
+            },
+            [
+                &mut c0[r.clone()],
+                &mut c1[r.clone()],
+                &mut c2[r.clone()],
+                &mut c3[r],
+            ],
+        );
     }
     for (c, (r, corner)) in rf.iter_mut().zip(&own.corners).enumerate() {
         r.push_slice(corner, |cy| sink(c, cy));
+    }
+}
+
+/// The per-step inputs of one run of steps (all of one length).
+struct RunInputs<'a> {
+    k1: &'a [f64],
+    k2: &'a [f64],
+    w: &'a [f64],
+    mean: &'a [f64],
+    friction: &'a [f64],
+}
+
+/// The four corner stresses over a run of steps in one tension bracket, whose cases have the
+/// local bending coefficients `a` (lower) and `b` (upper): per step, with the step's weight
+/// w, exactly [`PointStressModel::local_bending`] (`mix` = (1 − w)·a + w·b of each
+/// coefficient, times κ₁ and κ₂) and the corner sums of [`crate::wire_stress::corner_stresses`].
+/// An element-wise loop over plain slices: the compiler vectorises it across steps, which
+/// never reorders an operation of a step, so every stress is bit for bit the scalar one.
+#[inline(always)]
+fn corners_over_run(
+    (a, b): ([f64; 4], [f64; 4]),
+    sign: f64,
+    input: RunInputs,
+    [s0, s1, s2, s3]: [&mut [f64]; 4],
+) {
+    let n = input.k1.len();
+    let (k1, k2, w, mean, f) = (
+        &input.k1[..n],
+        &input.k2[..n],
+        &input.w[..n],
+        &input.mean[..n],
+        &input.friction[..n],
+    );
+    let (s0, s1, s2, s3) = (&mut s0[..n], &mut s1[..n], &mut s2[..n], &mut s3[..n]);
+    for i in 0..n {
+        let (v, w) = (1.0 - w[i], w[i]);
+        let ln = (v * a[0] + w * b[0]) * k1[i] + (v * a[1] + w * b[1]) * k2[i];
+        let lt = (v * a[2] + w * b[2]) * k1[i] + (v * a[3] + w * b[3]) * k2[i];
+        // sign·f is exact (±1), so mean + (−f) is the mirror point's base bit for bit; then
+        // (base ± ln) ± lt as in corner_stresses.
+        let base = mean[i] + sign * f[i];
+        let (plus, minus) = (base + ln, base - ln);
+        s0[i] = plus + lt;
+        s1[i] = plus - lt;
+        s2[i] = minus + lt;
+        s3[i] = minus - lt;
     }
 }
 

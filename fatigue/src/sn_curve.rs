@@ -58,7 +58,7 @@ impl MeanStressCorrection {
     /// range is returned as is, conservative); a mean at or above σ_u gives +∞ (the wire fails
     /// statically). Goodman and Gerber lines: e.g. Dowling, *Mechanical Behavior of
     /// Materials*, 4th ed., §10.6, Eqs. 10.29–10.30 (written for amplitudes; ranges scale alike).
-    #[inline]
+    #[inline(always)]
     pub fn equivalent_range(self, range_pa: f64, mean_pa: f64, uts_pa: f64) -> f64 {
         if self == MeanStressCorrection::None || mean_pa <= 0.0 {
             return range_pa;
@@ -107,6 +107,25 @@ fn integer_m(segments: &[SnSegment]) -> Vec<Option<i32>> {
         .iter()
         .map(|s| (s.m.fract() == 0.0 && (1.0..=16.0).contains(&s.m)).then_some(s.m as i32))
         .collect()
+}
+
+/// x^m for an integer m in 1–16 by binary powering (x, x², x⁴, … multiplied in from the
+/// lowest bit up): the operations, in order, of compiler-builtins' `__powidf2`, which
+/// `f64::powi` calls for an exponent not known at compile time, so the value is bit for bit
+/// that of `x.powi(m)` (`1.0·x` is exact), without the call.
+#[inline(always)]
+fn integer_power(x: f64, m: i32) -> f64 {
+    let (mut x, mut m, mut r) = (x, m.unsigned_abs(), 1.0);
+    loop {
+        if m & 1 != 0 {
+            r *= x;
+        }
+        m >>= 1;
+        if m == 0 {
+            break r;
+        }
+        x *= x;
+    }
 }
 
 /// 1/a = 10^(−log10 a) of each segment.
@@ -239,7 +258,7 @@ impl SnCurve {
     /// Miner damage of `count` cycles of range `range_pa`: count/N(Δσ) = count·Δσ^m/a (Δσ in
     /// MPa), with an integer power for integer m (the usual 3, 4, 5): the same value as
     /// count/[`Self::cycles_to_failure`] to round-off, several times faster.
-    #[inline]
+    #[inline(always)]
     pub fn damage(&self, range_pa: f64, count: f64) -> f64 {
         let s = range_pa * self.thickness_factor;
         if s <= 0.0 || self.endurance_limit_pa.is_some_and(|l| s < l) {
@@ -251,7 +270,7 @@ impl SnCurve {
         let i = self.segment_index(s);
         let s_mpa = s / PA_PER_MPA;
         let power = match self.integer_m[i] {
-            Some(m) => s_mpa.powi(m),
+            Some(m) => integer_power(s_mpa, m),
             None => s_mpa.powf(self.segments[i].m),
         };
         count * power * self.inverse_a[i]
@@ -325,6 +344,25 @@ mod tests {
         let e = thin.with_endurance_limit(Some(30.0e6));
         assert_eq!(e.damage(29.0e6, 1.0e9), 0.0);
         assert!(e.damage(31.0e6, 1.0e9) > 0.0);
+    }
+
+    /// The inlined integer power is `powi` bit for bit (`powi` with an exponent unknown at
+    /// compile time, as in [`SnCurve::damage`]) for every cached exponent, on ranges from
+    /// 1e-3 to 1e4 MPa and a few exact values.
+    #[test]
+    fn integer_power_is_powi_bit_for_bit() {
+        let mut seed: u64 = 5;
+        for m in 1..=16 {
+            for i in 0..2000 {
+                seed = seed
+                    .wrapping_mul(6364136223846793005)
+                    .wrapping_add(1442695040888963407);
+                let x = 10f64.powf(7.0 * (seed >> 11) as f64 / (1u64 << 53) as f64 - 3.0);
+                let x = if i < 3 { [0.0, 1.0, 2.0][i] } else { x };
+                let want = x.powi(std::hint::black_box(m));
+                assert_eq!(integer_power(x, m).to_bits(), want.to_bits(), "{x}^{m}");
+            }
+        }
     }
 
     #[test]

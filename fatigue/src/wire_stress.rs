@@ -320,7 +320,7 @@ impl PointStressModel {
                 .zip(k2)
                 .map(|(&a1, &a2)| self.driving_curvature([a1, a2])),
         );
-        out.clear();
+        // Every entry is written by advance_slice: only the length is set (no zero fill).
         out.resize(driving.len(), 0.0);
         path.advance_slice(&self.backbones, driving, ts, out);
     }
@@ -347,6 +347,13 @@ impl PointStressModel {
         let ln = t.mix(a[0], b[0]) * curvature[0] + t.mix(a[1], b[1]) * curvature[1];
         let lt = t.mix(a[2], b[2]) * curvature[0] + t.mix(a[3], b[3]) * curvature[1];
         (ln, lt)
+    }
+
+    /// The local bending coefficients of tabulated case `case`: normal per κ₁ and per κ₂,
+    /// transverse per κ₁ and per κ₂, Pa·m (what [`Self::local_bending`] mixes in tension).
+    #[inline(always)]
+    pub(crate) fn local_per_curvature(&self, case: usize) -> [f64; 4] {
+        self.local[case]
     }
 
     /// Whether `other` is this point's mirror image through the pipe axis (φ + 180°) with the
