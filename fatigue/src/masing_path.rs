@@ -81,6 +81,19 @@ impl PointBackbone {
         s[2] + s[3] * u
     }
 
+    /// Segment `index` held by value.
+    #[inline(always)]
+    fn held(&self, index: usize) -> HeldSegment {
+        let [from, to, intercept, slope] = self.segments[index];
+        HeldSegment {
+            index,
+            from,
+            to,
+            intercept,
+            slope,
+        }
+    }
+
     /// The odd extension g(x) = sign(x)·g(|x|).
     #[inline(always)]
     fn odd(&self, x: f64, seg: &mut usize) -> f64 {
@@ -117,6 +130,65 @@ impl PointBackbone {
     pub fn value(&self, x: f64) -> f64 {
         let mut s = 0;
         self.odd(x, &mut s)
+    }
+}
+
+/// Consecutive steps `start..end` of a history whose tension lies in the same bracket
+/// (`lo`, `hi`: the cases of [`TensionBracket`], its weight varying from step to step).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct BracketRun {
+    pub start: usize,
+    pub end: usize,
+    pub lo: usize,
+    pub hi: usize,
+}
+
+/// The runs of one bracket of the steps `ts`, in order, into `runs` (cleared first).
+pub(crate) fn bracket_runs(ts: &[TensionBracket], runs: &mut Vec<BracketRun>) {
+    runs.clear();
+    for (i, b) in ts.iter().enumerate() {
+        match runs.last_mut() {
+            Some(r) if (r.lo, r.hi) == (b.lo, b.hi) => r.end = i + 1,
+            _ => runs.push(BracketRun {
+                start: i,
+                end: i + 1,
+                lo: b.lo,
+                hi: b.hi,
+            }),
+        }
+    }
+}
+
+/// One segment of a [`PointBackbone`] held by value while a history stays in it:
+/// g(u) = intercept + slope·u on from ≤ u < to.
+#[derive(Debug, Clone, Copy)]
+struct HeldSegment {
+    index: usize,
+    from: f64,
+    to: f64,
+    intercept: f64,
+    slope: f64,
+}
+
+impl HeldSegment {
+    /// g(u) of `backbone` (whose segment `self.index` this is): exactly
+    /// [`PointBackbone::eval_from`] started at `self.index` (the same segment test, the same
+    /// line), moving to the segment found when u has left this one.
+    #[inline(always)]
+    fn value(&mut self, backbone: &PointBackbone, u: f64) -> f64 {
+        if !(u < self.from) && !(u >= self.to) {
+            return self.intercept + self.slope * u;
+        }
+        self.move_to(backbone, u)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn move_to(&mut self, backbone: &PointBackbone, u: f64) -> f64 {
+        let mut index = self.index;
+        let v = backbone.eval_from(u, &mut index);
+        *self = backbone.held(index);
+        v
     }
 }
 
@@ -303,11 +375,8 @@ impl MasingPath {
     }
 
     /// [`Self::advance`] over the driving curvatures `xs` at the brackets `ts`, the friction
-    /// stress of each step into `out` (same length): the same values, bit for bit. Along a
-    /// branch (no reversal, no loop closing) the branch stays in registers and each step is
-    /// one test and the backbone evaluation; the steps that change the memory take
-    /// [`Self::advance`] itself.
-    #[inline(always)]
+    /// stress of each step into `out` (same length): the same values, bit for bit
+    /// ([`Self::advance_runs`] over the runs of `ts`).
     pub fn advance_slice(
         &mut self,
         backbones: &[PointBackbone],
@@ -315,70 +384,99 @@ impl MasingPath {
         ts: &[TensionBracket],
         out: &mut [f64],
     ) {
+        let mut runs = Vec::new();
+        bracket_runs(ts, &mut runs);
+        self.advance_runs(backbones, xs, ts, &runs, out);
+    }
+
+    /// [`Self::advance`] over the driving curvatures `xs` at the brackets `ts`, whose runs of
+    /// one bracket are `runs` ([`bracket_runs`]), the friction stress of each step into `out`:
+    /// the same values, bit for bit. Along a branch (no reversal, no loop closing) in one
+    /// bracket, the branch, the bracket's two backbones, their start stresses and current
+    /// segments stay in registers, and each step is one test and two backbone lines; the
+    /// steps that change the memory (and those before the first move) take
+    /// [`Self::advance`] itself.
+    #[inline(always)]
+    pub(crate) fn advance_runs(
+        &mut self,
+        backbones: &[PointBackbone],
+        xs: &[f64],
+        ts: &[TensionBracket],
+        runs: &[BracketRun],
+        out: &mut [f64],
+    ) {
         let n = xs.len().min(ts.len()).min(out.len());
-        let mut i = 0;
-        while i < n {
-            let (direction, closes_at) = (self.direction, self.closes_at);
-            let branch = Branch {
-                x: self.branch_x,
-                inverse_scale: self.inverse_scale,
-                scale: self.branch_scale,
-                stress: &self.branch_stress,
-            };
-            let mut previous = self.previous_x;
-            // What the bracket under way uses, kept in registers while the bracket stays:
-            // its two backbones, the branch's start stress on each and their cached segments
-            // (a segment is only where a search starts: any start gives the same value).
-            let mut bracket = (usize::MAX, usize::MAX);
-            let (mut segment_lo, mut segment_hi) = (0, 0);
-            let (mut g_lo, mut g_hi) = (&backbones[0], &backbones[0]);
-            let (mut start_lo, mut start_hi) = (0.0, 0.0);
-            while i < n {
-                let (x, t) = (xs[i], &ts[i]);
-                let d = x - previous;
-                // Exactly the tests of `advance` that would change the memory: a reversal,
-                // the first move, a loop closing (NaN closes_at never closes).
-                let changes = d * direction < 0.0
-                    || (direction == 0.0 && d != 0.0)
-                    || (d != 0.0 && direction * (x - closes_at) >= 0.0);
-                if changes {
-                    break;
+        let (xs, ts, out) = (&xs[..n], &ts[..n], &mut out[..n]);
+        for run in runs {
+            let end = run.end.min(n);
+            let mut i = run.start;
+            while i < end {
+                if self.direction != 0.0 {
+                    i = if run.lo == run.hi {
+                        self.along_branch::<false>(backbones, run, &xs[..end], &ts[..end], i, out)
+                    } else {
+                        self.along_branch::<true>(backbones, run, &xs[..end], &ts[..end], i, out)
+                    };
                 }
-                if (t.lo, t.hi) != bracket {
-                    if bracket.0 != usize::MAX {
-                        self.segment[bracket.1] = segment_hi;
-                        self.segment[bracket.0] = segment_lo;
-                    }
-                    bracket = (t.lo, t.hi);
-                    (segment_lo, segment_hi) = (self.segment[t.lo], self.segment[t.hi]);
-                    (g_lo, g_hi) = (&backbones[t.lo], &backbones[t.hi]);
-                    (start_lo, start_hi) = (branch.stress[t.lo], branch.stress[t.hi]);
+                if i < end {
+                    out[i] = self.advance(backbones, xs[i], &ts[i]);
+                    i += 1;
                 }
-                previous = x;
-                // Branch::stress_at with the bracket's data at hand (the same expression).
-                let u = (x - branch.x) * branch.inverse_scale;
-                let (magnitude, negative) = (u.abs(), u < 0.0);
-                let odd = |v: f64| if negative { -v } else { v };
-                let lo = start_lo + branch.scale * odd(g_lo.eval_from(magnitude, &mut segment_lo));
-                out[i] = if t.hi == t.lo {
-                    lo
-                } else {
-                    let hi =
-                        start_hi + branch.scale * odd(g_hi.eval_from(magnitude, &mut segment_hi));
-                    t.mix(lo, hi)
-                };
-                i += 1;
-            }
-            if bracket.0 != usize::MAX {
-                self.segment[bracket.1] = segment_hi;
-                self.segment[bracket.0] = segment_lo;
-            }
-            self.previous_x = previous;
-            if i < n {
-                out[i] = self.advance(backbones, xs[i], &ts[i]);
-                i += 1;
             }
         }
+    }
+
+    /// The steps from `i` on (up to the end of `xs`, all in the bracket of `run`) that stay
+    /// on the branch under way, their stress into `out`; returns the index of the first step
+    /// that would change the memory (a reversal or a loop closing: exactly the tests of
+    /// [`Self::advance`] with a direction set), or the end. `MIXED`: the bracket has two
+    /// cases (`run.lo != run.hi`). The stress is [`Branch::stress_at`]'s expression, each
+    /// backbone evaluated on its held segment ([`HeldSegment::value`]).
+    #[inline(always)]
+    fn along_branch<const MIXED: bool>(
+        &mut self,
+        backbones: &[PointBackbone],
+        run: &BracketRun,
+        xs: &[f64],
+        ts: &[TensionBracket],
+        mut i: usize,
+        out: &mut [f64],
+    ) -> usize {
+        let (direction, closes_at) = (self.direction, self.closes_at);
+        let (branch_x, inverse_scale, scale) =
+            (self.branch_x, self.inverse_scale, self.branch_scale);
+        let (g_lo, g_hi) = (&backbones[run.lo], &backbones[run.hi]);
+        let (start_lo, start_hi) = (self.branch_stress[run.lo], self.branch_stress[run.hi]);
+        let mut lo = g_lo.held(self.segment[run.lo]);
+        let mut hi = g_hi.held(self.segment[run.hi]);
+        let mut previous = self.previous_x;
+        let n = xs.len().min(ts.len()).min(out.len());
+        while i < n {
+            let x = xs[i];
+            let d = x - previous;
+            // `advance`'s tests with direction ≠ 0: a reversal or a loop closing (a NaN
+            // closes_at never closes).
+            if d * direction < 0.0 || (d != 0.0 && direction * (x - closes_at) >= 0.0) {
+                break;
+            }
+            previous = x;
+            let u = (x - branch_x) * inverse_scale;
+            let (magnitude, negative) = (u.abs(), u < 0.0);
+            let odd = |v: f64| if negative { -v } else { v };
+            let s_lo = start_lo + scale * odd(lo.value(g_lo, magnitude));
+            out[i] = if MIXED {
+                let s_hi = start_hi + scale * odd(hi.value(g_hi, magnitude));
+                ts[i].mix(s_lo, s_hi)
+            } else {
+                s_lo
+            };
+            i += 1;
+        }
+        // hi first: when run.hi == run.lo the evaluated `lo` is the one kept.
+        self.segment[run.hi] = hi.index;
+        self.segment[run.lo] = lo.index;
+        self.previous_x = previous;
+        i
     }
 
     /// Close every loop the branch under way has run through (called when the first closes):

@@ -12,7 +12,7 @@
 //! [`PointStressModel::step_in_bracket`] and every cycle reaches the sums in the same order,
 //! so the damage is bit-identical to the step-by-step evaluation.
 
-use crate::masing_path::MasingPath;
+use crate::masing_path::{bracket_runs, BracketRun, MasingPath};
 use crate::miner::DamageRule;
 use crate::rainflow::{Cycle, Rainflow};
 use crate::record::FatigueRecord;
@@ -30,24 +30,15 @@ pub(crate) struct CornerTotals {
 }
 
 /// What the points of a block share, step by step: the curvatures, the mean stress, the
-/// tension weight w of each step's bracket, and the runs of steps in one bracket.
+/// tension weight w of each step's bracket, and the runs of steps in one bracket (over a
+/// run each point's local bending coefficients are constant, so its corner stresses are an
+/// element-wise, vectorised loop, and its Masing path holds the bracket's two backbones).
 struct SharedBlock {
     k1: Vec<f64>,
     k2: Vec<f64>,
     mean: Vec<f64>,
     w: Vec<f64>,
     runs: Vec<BracketRun>,
-}
-
-/// Consecutive steps `start..end` of a block whose tension lies in the same bracket
-/// (`lo`, `hi`): over a run each point's local bending coefficients are constant, so its
-/// corner stresses are an element-wise (vectorised) loop.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct BracketRun {
-    start: usize,
-    end: usize,
-    lo: usize,
-    hi: usize,
 }
 
 impl SharedBlock {
@@ -62,18 +53,7 @@ impl SharedBlock {
         self.mean.extend(br.iter().map(|b| model.mean_stress(b)));
         self.w.clear();
         self.w.extend(br.iter().map(|b| b.w));
-        self.runs.clear();
-        for (i, b) in br.iter().enumerate() {
-            match self.runs.last_mut() {
-                Some(r) if (r.lo, r.hi) == (b.lo, b.hi) => r.end = i + 1,
-                _ => self.runs.push(BracketRun {
-                    start: i,
-                    end: i + 1,
-                    lo: b.lo,
-                    hi: b.hi,
-                }),
-            }
-        }
+        bracket_runs(br, &mut self.runs);
     }
 }
 
@@ -194,7 +174,7 @@ fn run_points_in_blocks(
             let m = &models[p];
             m.friction_slice(
                 path,
-                br,
+                (br, &shared.runs),
                 (&shared.k1, &shared.k2),
                 &mut own.driving,
                 &mut own.friction,

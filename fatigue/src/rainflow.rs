@@ -80,41 +80,30 @@ impl TurningPoints {
             rest = tail;
         }
         let (mut candidate, mut direction) = (self.candidate, self.direction);
-        // The candidate is always the previous sample, so a sample continues the excursion
-        // exactly when its difference d from the sample before it has the excursion's sign,
-        // d·direction ≥ 0 (a plateau continues; a NaN never does). Tested for CHUNK samples
-        // at once into a bit mask, without a branch: a chunk with no failing bit is one
-        // excursion; in the others each turning point is found from the masks of both
-        // directions (the first failing sample under the direction under way ends the
-        // excursion, the previous sample is the turning point, the direction flips).
+        // The candidate is always the previous sample, so an excursion continues through a
+        // chunk exactly when every difference inside it (from the sample before it) has the
+        // excursion's sign: tested for CHUNK samples at once without a branch, and only a
+        // chunk holding a turning point (or a NaN) is walked sample by sample.
         const CHUNK: usize = 8;
         let mut chunks = rest.chunks_exact(CHUNK);
         for chunk in &mut chunks {
-            let fails = |dir: f64| {
-                let mut mask = u32::from(!((chunk[0] - candidate) * dir >= 0.0));
-                for k in 1..CHUNK {
-                    let d = (chunk[k] - chunk[k - 1]) * dir;
-                    mask |= u32::from(!(d >= 0.0)) << k;
-                }
-                mask
-            };
-            let mut now = fails(direction);
-            if now != 0 {
-                let mut other = fails(-direction);
-                let mut from = 0;
-                loop {
-                    let pending = now & (u32::MAX << from);
-                    if pending == 0 {
-                        break;
-                    }
-                    let k = pending.trailing_zeros() as usize;
-                    emit(if k == 0 { candidate } else { chunk[k - 1] });
-                    direction = -direction;
-                    std::mem::swap(&mut now, &mut other);
-                    from = k + 1;
-                }
+            let mut continues = (chunk[0] - candidate) * direction >= 0.0;
+            for k in 1..CHUNK {
+                continues &= (chunk[k] - chunk[k - 1]) * direction >= 0.0;
             }
-            candidate = chunk[CHUNK - 1];
+            if continues {
+                candidate = chunk[CHUNK - 1];
+                continue;
+            }
+            for &x in chunk {
+                if (x - candidate) * direction >= 0.0 {
+                    candidate = x;
+                    continue;
+                }
+                emit(candidate);
+                direction = -direction;
+                candidate = x;
+            }
         }
         for &x in chunks.remainder() {
             if (x - candidate) * direction >= 0.0 {

@@ -37,7 +37,7 @@
 //! friction stress over a kinematic state ([`crate::masing_path`] explains why this agrees
 //! with the bending law).
 
-use crate::masing_path::{MasingPath, PointBackbone};
+use crate::masing_path::{BracketRun, MasingPath, PointBackbone};
 use riser_shared::hysteresis::TensionBracket;
 use riser_shared::wire_stress_table::{ArmourKind, LayerStress, WireStressTable};
 
@@ -302,14 +302,14 @@ impl PointStressModel {
         path.advance(&self.backbones, self.driving_curvature(curvature), t)
     }
 
-    /// [`Self::friction`] over a block of steps (brackets `ts`, curvatures `k1`, `k2`): the
-    /// friction stresses into `out`, bit for bit the same; `driving` is scratch space for
-    /// the driving curvatures.
+    /// [`Self::friction`] over a block of steps (brackets `ts`, whose runs of one bracket are
+    /// `runs`, curvatures `k1`, `k2`): the friction stresses into `out`, bit for bit the
+    /// same; `driving` is scratch space for the driving curvatures.
     #[inline(always)]
-    pub fn friction_slice(
+    pub(crate) fn friction_slice(
         &self,
         path: &mut MasingPath,
-        ts: &[TensionBracket],
+        (ts, runs): (&[TensionBracket], &[BracketRun]),
         (k1, k2): (&[f64], &[f64]),
         driving: &mut Vec<f64>,
         out: &mut Vec<f64>,
@@ -320,9 +320,9 @@ impl PointStressModel {
                 .zip(k2)
                 .map(|(&a1, &a2)| self.driving_curvature([a1, a2])),
         );
-        // Every entry is written by advance_slice: only the length is set (no zero fill).
+        // Every entry is written by advance_runs: only the length is set (no zero fill).
         out.resize(driving.len(), 0.0);
-        path.advance_slice(&self.backbones, driving, ts, out);
+        path.advance_runs(&self.backbones, driving, ts, runs, out);
     }
 
     /// The four corner stresses from the friction stress: + mean stress ± local bending.
