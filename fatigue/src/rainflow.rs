@@ -80,30 +80,45 @@ impl TurningPoints {
             rest = tail;
         }
         let (mut candidate, mut direction) = (self.candidate, self.direction);
-        // The candidate is always the previous sample, so an excursion continues through a
-        // chunk exactly when every difference inside it (from the sample before it) has the
-        // excursion's sign: tested for CHUNK samples at once without a branch, and only a
-        // chunk holding a turning point (or a NaN) is walked sample by sample.
+        // The candidate is always the previous sample, so a sample continues the excursion
+        // exactly when its difference from the sample before it, times the direction, is
+        // ≥ 0 (a plateau continues, a NaN never does). Tested for CHUNK samples at once,
+        // without a branch: a chunk where every sample continues is one excursion. In the
+        // others each turning point is read off the masks of the samples that would not
+        // continue ([`failure_masks`]): the first failing sample under the direction under way ends the excursion
+        // (the sample before it is the turning point) and the direction flips; under the
+        // flipped direction a sample fails when −m ≥ 0 fails, i.e. when m ≤ 0 fails
+        // (m·(−1) is exactly −m), so both masks come from the same products.
         const CHUNK: usize = 8;
         let mut chunks = rest.chunks_exact(CHUNK);
         for chunk in &mut chunks {
-            let mut continues = (chunk[0] - candidate) * direction >= 0.0;
+            let mut m = [0.0; CHUNK];
+            m[0] = (chunk[0] - candidate) * direction;
             for k in 1..CHUNK {
-                continues &= (chunk[k] - chunk[k - 1]) * direction >= 0.0;
+                m[k] = (chunk[k] - chunk[k - 1]) * direction;
             }
-            if continues {
-                candidate = chunk[CHUNK - 1];
-                continue;
+            let mut continues = true;
+            for &v in &m {
+                continues &= v >= 0.0;
             }
-            for &x in chunk {
-                if (x - candidate) * direction >= 0.0 {
-                    candidate = x;
-                    continue;
+            if !continues {
+                let (mut now, mut other) = failure_masks(&m);
+                // The samples not yet walked: bytes `from..` (a mask of them, shifted out).
+                let mut rest_mask = u64::MAX;
+                loop {
+                    let pending = now & rest_mask;
+                    if pending == 0 {
+                        break;
+                    }
+                    let k = (pending.trailing_zeros() / 8) as usize;
+                    emit(if k == 0 { candidate } else { chunk[k - 1] });
+                    direction = -direction;
+                    std::mem::swap(&mut now, &mut other);
+                    // Bytes k + 1.. (none after the last byte: checked_shl of 64 is None).
+                    rest_mask = u64::MAX.checked_shl(8 * (k as u32 + 1)).unwrap_or(0);
                 }
-                emit(candidate);
-                direction = -direction;
-                candidate = x;
             }
+            candidate = chunk[CHUNK - 1];
         }
         for &x in chunks.remainder() {
             if (x - candidate) * direction >= 0.0 {
@@ -125,6 +140,17 @@ impl TurningPoints {
         }
         *self = Self::default();
     }
+}
+
+/// The masks of the samples of a chunk whose products m = difference × direction fail the
+/// continuation test under the direction under way, `!(m ≥ 0)`, and under the flipped one,
+/// `!(m ≤ 0)`: byte k is 1 when sample k fails (a NaN fails both), a layout the compiler
+/// builds from vector compares with packs, no branch and no per-sample bit shifting.
+#[inline(always)]
+fn failure_masks(m: &[f64; 8]) -> (u64, u64) {
+    let now: [u8; 8] = std::array::from_fn(|k| u8::from(!(m[k] >= 0.0)));
+    let other: [u8; 8] = std::array::from_fn(|k| u8::from(!(m[k] <= 0.0)));
+    (u64::from_le_bytes(now), u64::from_le_bytes(other))
 }
 
 /// Streaming ASTM E1049-85 §5.4.4 rainflow counter over a sampled history.
@@ -388,6 +414,67 @@ mod tests {
                 (g.range.to_bits(), g.mean.to_bits(), g.count),
                 (w.range.to_bits(), w.mean.to_bits(), w.count)
             );
+        }
+    }
+
+    /// Cycles of `history` by `push` one by one and by `push_slice` in uneven slices.
+    fn pushed_and_sliced(history: &[f64]) -> (Vec<Cycle>, Vec<Cycle>) {
+        let mut want = Vec::new();
+        let mut one = Rainflow::new();
+        for &x in history {
+            one.push(x, |c| want.push(c));
+        }
+        one.finish(|c| want.push(c));
+        let mut got = Vec::new();
+        let mut sliced = Rainflow::new();
+        let mut rest = history;
+        let mut len = 3;
+        while !rest.is_empty() {
+            let (head, tail) = rest.split_at(len.min(rest.len()));
+            sliced.push_slice(head, |c| got.push(c));
+            rest = tail;
+            len = len % 61 + 5;
+        }
+        sliced.finish(|c| got.push(c));
+        (got, want)
+    }
+
+    /// `push_slice` (turning points read off the chunk masks) is `push` bit for bit on
+    /// histories full of plateaus (a slow signal rounded to a coarse grid: long runs of equal
+    /// samples, on the peaks and inside excursions, across chunk boundaries, where the
+    /// product difference × direction is +0 or −0), on one whose turning points come every
+    /// sample (several per chunk), and on histories that start with a plateau or a NaN.
+    #[test]
+    fn push_slice_is_push_on_plateaus_zigzags_and_a_leading_nan() {
+        let plateaus: Vec<f64> = (0..5_000)
+            .map(|i| {
+                let t = i as f64 * 0.02;
+                ((t.sin() + 0.4 * (2.7 * t).sin() + 0.2 * (7.3 * t).sin()) * 6.0).round() / 4.0
+            })
+            .collect();
+        let zigzag: Vec<f64> = (0..2_000)
+            .map(|i| {
+                if i % 2 == 0 {
+                    i as f64 * 0.01
+                } else {
+                    -(i as f64) * 0.02
+                }
+            })
+            .collect();
+        let mut leading_plateau = vec![1.5; 13];
+        leading_plateau.extend(&plateaus[..900]);
+        let mut leading_nan = vec![f64::NAN, 2.0];
+        leading_nan.extend(&zigzag[..300]);
+        for history in [plateaus, zigzag, leading_plateau, leading_nan] {
+            let (got, want) = pushed_and_sliced(&history);
+            assert!(want.len() > 10, "{} cycles", want.len());
+            assert_eq!(got.len(), want.len());
+            for (g, w) in got.iter().zip(&want) {
+                assert_eq!(
+                    (g.range.to_bits(), g.mean.to_bits(), g.count),
+                    (w.range.to_bits(), w.mean.to_bits(), w.count)
+                );
+            }
         }
     }
 
