@@ -172,23 +172,26 @@ struct HeldSegment {
 
 impl HeldSegment {
     /// g(u) of `backbone` (whose segment `self.index` this is): exactly
-    /// [`PointBackbone::eval_from`] started at `self.index` (the same segment test, the same
-    /// line), moving to the segment found when u has left this one.
+    /// [`PointBackbone::eval_from`] started at `self.index` (the same line on the same
+    /// segment), moving to the segment found when u has left this one (a NaN u takes that
+    /// path too, where `eval_from` keeps the segment and gives NaN).
     #[inline(always)]
     fn value(&mut self, backbone: &PointBackbone, u: f64) -> f64 {
-        if !(u < self.from) && !(u >= self.to) {
+        if u >= self.from && u < self.to {
             return self.intercept + self.slope * u;
         }
-        self.move_to(backbone, u)
+        let (moved, v) = self.moved(backbone, u);
+        *self = moved;
+        v
     }
 
+    /// The segment holding `u` (searched from this one) and g(u) on it.
     #[cold]
     #[inline(never)]
-    fn move_to(&mut self, backbone: &PointBackbone, u: f64) -> f64 {
+    fn moved(self, backbone: &PointBackbone, u: f64) -> (HeldSegment, f64) {
         let mut index = self.index;
         let v = backbone.eval_from(u, &mut index);
-        *self = backbone.held(index);
-        v
+        (backbone.held(index), v)
     }
 }
 

@@ -34,6 +34,8 @@ pub(crate) struct CornerTotals {
 /// run each point's local bending coefficients are constant, so its corner stresses are an
 /// element-wise, vectorised loop, and its Masing path holds the bracket's two backbones).
 struct SharedBlock {
+    /// Steps in the block; every array below but `runs` holds [`PAD`] more (zeros).
+    n: usize,
     k1: Vec<f64>,
     k2: Vec<f64>,
     mean: Vec<f64>,
@@ -54,8 +56,18 @@ impl SharedBlock {
         self.w.clear();
         self.w.extend(br.iter().map(|b| b.w));
         bracket_runs(br, &mut self.runs);
+        self.n = br.len();
+        for v in [&mut self.k1, &mut self.k2, &mut self.mean, &mut self.w] {
+            v.resize(self.n + PAD, 0.0);
+        }
     }
 }
+
+/// Lanes of the vectorised corner loop (4 doubles with AVX2), less one: each run's corner
+/// loop runs to a whole number of lanes, past the run's end into the next run's first
+/// steps (which that run then writes again, its own values last) or into this padding at
+/// the end of the block, so that no run ends in a scalar remainder loop.
+const PAD: usize = 3;
 
 /// A point's own per-step arrays of a block: its driving curvature, its friction stress,
 /// and the stress at each of its four corners.
@@ -146,6 +158,7 @@ fn run_points_in_blocks(
     let mut counters: Vec<[Rainflow; 4]> = vec![Default::default(); models.len()];
     let mut totals = vec![CornerTotals::default(); models.len()];
     let mut shared = SharedBlock {
+        n: 0,
         k1: Vec::with_capacity(BLOCK),
         k2: Vec::with_capacity(BLOCK),
         mean: Vec::with_capacity(BLOCK),
@@ -172,13 +185,15 @@ fn run_points_in_blocks(
         shared.fill(first, br, &k1[start..end], &k2[start..end]);
         for (&(p, mirror), path) in pairs.iter().zip(paths.iter_mut()) {
             let m = &models[p];
+            let n = shared.n;
             m.friction_slice(
                 path,
                 (br, &shared.runs),
-                (&shared.k1, &shared.k2),
+                (&shared.k1[..n], &shared.k2[..n]),
                 &mut own.driving,
                 &mut own.friction,
             );
+            own.friction.resize(n + PAD, 0.0);
             count_block(m, &shared, &mut own, 1.0, &mut counters[p], |c, cy| {
                 sink(p, c, cy, &mut totals[p])
             });
@@ -216,13 +231,14 @@ fn count_block(
     rf: &mut [Rainflow; 4],
     mut sink: impl FnMut(usize, Cycle),
 ) {
-    let n = shared.k1.len();
+    let n = shared.n;
     for c in own.corners.iter_mut() {
-        c.resize(n, 0.0);
+        c.resize(n + PAD, 0.0);
     }
     let [c0, c1, c2, c3] = &mut own.corners;
     for run in &shared.runs {
-        let r = run.start..run.end;
+        // To a whole number of lanes (see PAD): at most PAD steps past the run's end.
+        let r = run.start..run.start + (run.end - run.start).next_multiple_of(PAD + 1);
         corners_over_run(
             (m.local_per_curvature(run.lo), m.local_per_curvature(run.hi)),
             sign,
@@ -242,7 +258,7 @@ fn count_block(
         );
     }
     for (c, (r, corner)) in rf.iter_mut().zip(&own.corners).enumerate() {
-        r.push_slice(corner, |cy| sink(c, cy));
+        r.push_slice(&corner[..n], |cy| sink(c, cy));
     }
 }
 
