@@ -148,8 +148,8 @@ impl TurningPoints {
 /// builds from vector compares with packs, no branch and no per-sample bit shifting.
 #[inline(always)]
 fn failure_masks(m: &[f64; 8]) -> (u64, u64) {
-    let now: [u8; 8] = std::array::from_fn(|k| u8::from(!(m[k] >= 0.0)));
-    let other: [u8; 8] = std::array::from_fn(|k| u8::from(!(m[k] <= 0.0)));
+    let now: [u8; 8] = std::array::from_fn(|k| u8::from(m[k] < 0.0 || m[k].is_nan()));
+    let other: [u8; 8] = std::array::from_fn(|k| u8::from(m[k] > 0.0 || m[k].is_nan()));
     (u64::from_le_bytes(now), u64::from_le_bytes(other))
 }
 
