@@ -379,7 +379,7 @@ impl MasingPath {
 
     /// [`Self::advance`] over the driving curvatures `xs` at the brackets `ts`, the friction
     /// stress of each step into `out` (same length): the same values, bit for bit
-    /// ([`Self::advance_runs`] over the runs of `ts`).
+    /// (the crate's `advance_runs` over the runs of `ts`).
     pub fn advance_slice(
         &mut self,
         backbones: &[PointBackbone],
