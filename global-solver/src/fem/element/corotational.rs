@@ -21,7 +21,10 @@
 //! by a quarter turn. Local rotations `θ̄ᵢ = log(Rᵣᵀ Rgᵢ)`, elongation `ū = lₙ − l₀`.
 
 use super::local::{local_response, LocalProperties, LocalResponse};
-use crate::fem::rotation::{inverse_tangent, inverse_tangent_and_derivative, log_map, skew};
+use super::spin_map::{
+    b_transpose_k_b, b_transpose_times, subtract_skew_times_spin_map, Matrix9, SpinMap, Vector9,
+};
+use crate::fem::rotation::{inverse_tangent, inverse_tangent_and_derivative, log_map};
 use crate::fem::section_law::SectionState;
 use crate::fem::state::GAUSS_POINTS;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3};
@@ -122,18 +125,18 @@ fn twist_coefficients(
     }
 }
 
-/// Gradient (12, local) of the local component j of a nodal vector vᵢ (an axis of node i's
-/// triad): `∇v_ij = G·(e_j × v̂ᵢ) + Wᵢ·(v̂ᵢ × e_j)`.
-#[inline]
-fn grad_q(gt: &SMatrix<f64, 3, 12>, qi: &Vector3<f64>, node: usize, j: usize) -> Vector12 {
+/// Gradient (local, at the independent variables of [`spin_map`]) of the local component j
+/// of a nodal vector vᵢ (an axis of node i's triad): `∇v_ij = G·(e_j × v̂ᵢ) + Wᵢ·(v̂ᵢ × e_j)`.
+#[inline(always)]
+fn grad_q(g: &SpinMap, qi: &Vector3<f64>, node: usize, j: usize) -> Vector9 {
     let e = Vector3::ith(j, 1.0);
-    let mut g = gt.tr_mul(&e.cross(qi));
+    let mut grad = g.g_times(&e.cross(qi));
     let w = qi.cross(&e);
-    let o = 3 + 6 * node;
+    let o = 3 + 3 * node;
     for c in 0..3 {
-        g[o + c] += w[c];
+        grad[o + c] += w[c];
     }
-    g
+    grad
 }
 
 /// Internal force and consistent tangent of the co-rotational beam.
@@ -145,15 +148,21 @@ pub fn element_response(
 ) -> ElementResponse {
     let frame = CorotatedFrame::new(nodes);
     let dl = frame.deformations(props.length_m);
-    let local = local_response(props, &dl, committed, trial);
-    let (force, tangent) = frame.global_force_and_tangent(&local.force, &local.tangent);
-    ElementResponse {
-        force,
-        tangent,
+    // Built in place (the force and tangent written into the response, not moved into it).
+    let mut r = ElementResponse {
+        force: Vector12::zeros(),
+        tangent: Matrix12::zeros(),
         frame: frame.kin.rr,
         current_length_m: frame.kin.ln,
-        local,
-    }
+        local: local_response(props, &dl, committed, trial),
+    };
+    frame.write_global_force_and_tangent(
+        &r.local.force,
+        &r.local.tangent,
+        &mut r.force,
+        &mut r.tangent,
+    );
+    r
 }
 
 /// The co-rotated frame of one element in its current configuration: the map from the
@@ -204,8 +213,8 @@ impl CorotatedFrame {
         rates
     }
 
-    /// The spin map `Gᵀ` (3×12, local) of the frame: `δŵ = Gᵀ·δp`.
-    fn spin_map(&self) -> SMatrix<f64, 3, 12> {
+    /// The spin map `Gᵀ` (3×12, local) of the frame, `δŵ = Gᵀ·δp`, by its non-zero entries.
+    fn spin_coefficients(&self) -> SpinMap {
         let kin = &self.kin;
         let ln = kin.ln;
         let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
@@ -213,20 +222,18 @@ impl CorotatedFrame {
         // r₃·δq = ½Σᵢ[ωᵢₓ(qᵢ_y + pᵢ_z) − ωᵢ_y·qᵢₓ − ωᵢ_z·pᵢₓ] + ½(p₁ₓ + p₂ₓ)·(δu₂ − δu₁)_y/lₙ.
         let eta = q[0] / q[1];
         let c = twist_coefficients(&kin.q, &qa, &qb, &pa, &pb);
-        let mut gt = SMatrix::<f64, 3, 12>::zeros();
-        gt[(0, 1)] = -c.translation / ln;
-        gt[(0, 7)] = c.translation / ln;
-        gt[(0, 2)] = eta / ln;
-        gt[(0, 8)] = -eta / ln;
-        for k in 0..3 {
-            gt[(0, 3 + k)] = c.spin[0][k];
-            gt[(0, 9 + k)] = c.spin[1][k];
+        SpinMap {
+            g01: -c.translation / ln,
+            g21: -1.0 / ln,
+            g02: eta / ln,
+            g12: 1.0 / ln,
+            spin: c.spin,
         }
-        gt[(1, 2)] = 1.0 / ln;
-        gt[(1, 8)] = -1.0 / ln;
-        gt[(2, 1)] = -1.0 / ln;
-        gt[(2, 7)] = 1.0 / ln;
-        gt
+    }
+
+    /// The dense spin map `Gᵀ` (3×12, local).
+    fn spin_map(&self) -> SMatrix<f64, 3, 12> {
+        self.spin_coefficients().dense()
     }
 
     /// `B` (7×12, local): the local deformation rates from the local nodal rates, before
@@ -259,13 +266,29 @@ impl CorotatedFrame {
         local_force: &SVector<f64, 7>,
         local_tangent: &SMatrix<f64, 7, 7>,
     ) -> (Vector12, Matrix12) {
+        let mut out = (Vector12::zeros(), Matrix12::zeros());
+        self.write_global_force_and_tangent(local_force, local_tangent, &mut out.0, &mut out.1);
+        out
+    }
+
+    /// [`Self::global_force_and_tangent`] written into `force` and `tangent` (every entry
+    /// overwritten). Computed on the 9 independent nodal variables and completed by the
+    /// translation invariance of the frame ([`super::spin_map`]): bit for bit the dense
+    /// 12×12 evaluation.
+    pub(crate) fn write_global_force_and_tangent(
+        &self,
+        local_force: &SVector<f64, 7>,
+        local_tangent: &SMatrix<f64, 7, 7>,
+        force: &mut Vector12,
+        tangent: &mut Matrix12,
+    ) {
         let (fa, ka) = self.spin_force_and_tangent(local_force, local_tangent);
-        let gt = self.spin_map();
-        let f_local = b_transpose_times(&gt, &fa);
-        let mut k_local = b_transpose_k_b(&gt, &ka);
-        self.add_chord_geometric_stiffness(&mut k_local, &gt, &f_local, fa[0]);
-        self.subtract_frame_spin_variation(&mut k_local, &gt, &fa);
-        self.to_global(&f_local, &k_local)
+        let g = self.spin_coefficients();
+        let f_local = b_transpose_times(&g, &fa);
+        let mut k_local = b_transpose_k_b(&g, &ka);
+        self.add_chord_geometric_stiffness(&mut k_local, &g, &f_local, fa[0]);
+        self.subtract_frame_spin_variation(&mut k_local, &g, &fa);
+        self.to_global(&f_local, &k_local, force, tangent);
     }
 
     /// Local rotations → local spins (the `B_a` map, `T_s⁻¹` of each end rotation): the
@@ -315,70 +338,58 @@ impl CorotatedFrame {
         (fa, ka)
     }
 
-    /// The geometric terms of the chord's rotation (all local): `N·D − Q·Gᵀ`, with `D` the
-    /// transverse projector `(I − r₁r₁ᵀ)/lₙ` of the relative displacement and `Q` the skew
-    /// matrices of the nodal force blocks `n = Pᵀm̄ = f_local − r·N`.
+    /// The geometric terms of the chord's rotation (all local, independent rows and columns):
+    /// `N·D − Q·Gᵀ`, with `D` the transverse projector `(I − r₁r₁ᵀ)/lₙ` of the relative
+    /// displacement and `Q` the skew matrices of the nodal force blocks `n = Pᵀm̄ = f_local − r·N`.
     fn add_chord_geometric_stiffness(
         &self,
-        k_local: &mut Matrix12,
-        gt: &SMatrix<f64, 3, 12>,
-        f_local: &Vector12,
+        k_local: &mut Matrix9,
+        g: &SpinMap,
+        f_local: &Vector9,
         n: f64,
     ) {
         let ln = self.kin.ln;
-        for &(i, j, s) in &[
-            (0usize, 0usize, 1.0),
-            (0, 6, -1.0),
-            (6, 0, -1.0),
-            (6, 6, 1.0),
-        ] {
-            for c in 1..3 {
-                k_local[(i + c, j + c)] += s * n / ln;
-            }
+        for c in 1..3 {
+            k_local[(c, c)] += 1.0 * n / ln;
         }
-        let mut nv = *f_local;
-        nv[0] += n;
-        nv[6] -= n;
-        let mut qm = SMatrix::<f64, 12, 3>::zeros();
-        for blk in 0..4 {
-            let v = Vector3::new(nv[3 * blk], nv[3 * blk + 1], nv[3 * blk + 2]);
-            qm.fixed_view_mut::<3, 3>(3 * blk, 0).copy_from(&skew(&v));
-        }
-        k_local.gemm(-1.0, &qm, gt, 1.0);
+        let nv = [
+            Vector3::new(f_local[0] + n, f_local[1], f_local[2]),
+            f_local.fixed_rows::<3>(3).into_owned(),
+            f_local.fixed_rows::<3>(6).into_owned(),
+        ];
+        subtract_skew_times_spin_map(k_local, g, &nv);
     }
 
     /// The variation of the frame's spin map at fixed moments: `K −= A` with
     /// `A = ∂(G·m_s)/∂p`, `m_s = m̄₁ + m̄₂`, including the variation of the twist row of `Gᵀ`
-    /// through the reference vector q (see [`kinematics`]).
+    /// through the reference vector q (see [`kinematics`]); independent rows and columns.
     fn subtract_frame_spin_variation(
         &self,
-        k_local: &mut Matrix12,
-        gt: &SMatrix<f64, 3, 12>,
+        k_local: &mut Matrix9,
+        g: &SpinMap,
         fa: &SVector<f64, 7>,
     ) {
         let kin = &self.kin;
         let ln = kin.ln;
         let ms = Vector3::new(fa[1] + fa[4], fa[2] + fa[5], fa[3] + fa[6]);
-        // ∇(1/lₙ) = −r/lₙ² with r = ∇lₙ = (−e₀ + e₆) (local); built without a unary minus
-        // on the vector (slow, see `b_transpose_times`).
-        let mut d_inv_ln = Vector12::zeros();
+        // ∇(1/lₙ) = −r/lₙ² with r = ∇lₙ = (−e₀ + e₆) (local).
+        let mut d_inv_ln = Vector9::zeros();
         d_inv_ln[0] = 1.0 / (ln * ln);
-        d_inv_ln[6] = -1.0 / (ln * ln);
         let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
         let eta = q[0] / q[1];
         // Gradients of the local components qᵢₓ, qᵢ_y, pᵢₓ, pᵢ_z.
         let gq = [
-            [grad_q(gt, &qa, 0, 0), grad_q(gt, &qa, 0, 1)],
-            [grad_q(gt, &qb, 1, 0), grad_q(gt, &qb, 1, 1)],
+            [grad_q(g, &qa, 0, 0), grad_q(g, &qa, 0, 1)],
+            [grad_q(g, &qb, 1, 0), grad_q(g, &qb, 1, 1)],
         ];
         let gp = [
-            [grad_q(gt, &pa, 0, 0), grad_q(gt, &pa, 0, 2)],
-            [grad_q(gt, &pb, 1, 0), grad_q(gt, &pb, 1, 2)],
+            [grad_q(g, &pa, 0, 0), grad_q(g, &pa, 0, 2)],
+            [grad_q(g, &pb, 1, 0), grad_q(g, &pb, 1, 2)],
         ];
         let dqx = (gq[0][0] + gq[1][0]) * 0.5;
         let dqy = (gq[0][1] + gq[1][1] + gp[0][1] + gp[1][1]) * 0.5;
         // ∇(num/q_y) from ∇num, with value num/q_y.
-        let d_ratio = |dnum: Vector12, value: f64| (dnum - dqy * value) / q[1];
+        let d_ratio = |dnum: Vector9, value: f64| (dnum - dqy * value) / q[1];
         let c = twist_coefficients(&q, &qa, &qb, &pa, &pb);
         let d_eta = d_ratio(dqx, eta);
         let d_trans = d_ratio((gp[0][0] + gp[1][0]) * 0.5, c.translation);
@@ -392,97 +403,67 @@ impl CorotatedFrame {
             };
             d * ms[0]
         };
-        // (row, sign, values): the rows 8 and 7 are the negatives of rows 2 and 1.
-        let rows: [(usize, f64, Vector12); 10] = [
-            (2, 1.0, row2),
-            (8, -1.0, row2),
-            (1, 1.0, row1),
-            (7, -1.0, row1),
-            (3, 1.0, spin_row(0, 0)),
-            (4, 1.0, spin_row(0, 1)),
-            (5, 1.0, spin_row(0, 2)),
-            (9, 1.0, spin_row(1, 0)),
-            (10, 1.0, spin_row(1, 1)),
-            (11, 1.0, spin_row(1, 2)),
+        // (independent row, values); the rows 8 and 7 (node 2's translation) are the
+        // negatives of rows 2 and 1 and follow from them in `to_global`.
+        let rows: [(usize, Vector9); 8] = [
+            (2, row2),
+            (1, row1),
+            (3, spin_row(0, 0)),
+            (4, spin_row(0, 1)),
+            (5, spin_row(0, 2)),
+            (6, spin_row(1, 0)),
+            (7, spin_row(1, 1)),
+            (8, spin_row(1, 2)),
         ];
-        // The rows of A are distinct: subtract each from K directly.
-        for (i, sign, v) in rows {
-            for c in 0..12 {
-                if sign > 0.0 {
-                    k_local[(i, c)] -= v[c];
-                } else {
-                    k_local[(i, c)] += v[c];
+        for (i, v) in rows {
+            for col in 0..9 {
+                k_local[(i, col)] -= v[col];
+            }
+        }
+    }
+
+    /// Rotate local nodal forces and tangent (independent variables) to global axes:
+    /// `f = E f_local`, `K = E K_local Eᵀ` with `E = diag(R_r, R_r, R_r, R_r)`; node 2's
+    /// translation block row and column are the negatives of node 1's.
+    fn to_global(
+        &self,
+        f_local: &Vector9,
+        k_local: &Matrix9,
+        force: &mut Vector12,
+        tangent: &mut Matrix12,
+    ) {
+        // Full block of each independent block: u₁, w₁, w₂ (u₂ = −u₁).
+        const FULL: [usize; 3] = [0, 1, 3];
+        let rr = self.kin.rr;
+        let rt = rr.transpose();
+        for (blk, &fb) in FULL.iter().enumerate() {
+            let v = rr * f_local.fixed_rows::<3>(3 * blk);
+            for r in 0..3 {
+                force[3 * fb + r] = v[r];
+                if blk == 0 {
+                    force[6 + r] = -v[r];
+                }
+            }
+        }
+        for (bi, &fi) in FULL.iter().enumerate() {
+            for (bj, &fj) in FULL.iter().enumerate() {
+                let blk = rr * k_local.fixed_view::<3, 3>(3 * bi, 3 * bj) * rt;
+                for c in 0..3 {
+                    for r in 0..3 {
+                        let x = blk[(r, c)];
+                        tangent[(3 * fi + r, 3 * fj + c)] = x;
+                        if bi == 0 {
+                            tangent[(6 + r, 3 * fj + c)] = -x;
+                        }
+                        if bj == 0 {
+                            tangent[(3 * fi + r, 6 + c)] = -x;
+                        }
+                        if bi == 0 && bj == 0 {
+                            tangent[(6 + r, 6 + c)] = x;
+                        }
+                    }
                 }
             }
         }
     }
-
-    /// Rotate local nodal forces and tangent to global axes: `f = E f_local`,
-    /// `K = E K_local Eᵀ` with `E = diag(R_r, R_r, R_r, R_r)`.
-    fn to_global(&self, f_local: &Vector12, k_local: &Matrix12) -> (Vector12, Matrix12) {
-        let rr = self.kin.rr;
-        let rt = rr.transpose();
-        let mut force = Vector12::zeros();
-        for blk in 0..4 {
-            let v = rr * f_local.fixed_rows::<3>(3 * blk);
-            force.fixed_rows_mut::<3>(3 * blk).copy_from(&v);
-        }
-        let mut tangent = Matrix12::zeros();
-        for bi in 0..4 {
-            for bj in 0..4 {
-                let blk = rr * k_local.fixed_view::<3, 3>(3 * bi, 3 * bj) * rt;
-                tangent
-                    .fixed_view_mut::<3, 3>(3 * bi, 3 * bj)
-                    .copy_from(&blk);
-            }
-        }
-        (force, tangent)
-    }
-}
-
-/// `Bᵀ·f` for the `B` of [`CorotatedFrame::deformation_map`] without forming it: with `B = S − H`,
-/// `S` the selection of `ū` (−e₀ + e₆) and of the nodal spins (e₃₊ᵢ, e₉₊ᵢ), and `H` the rows
-/// `Gᵀ` repeated for both end rotations, `Bᵀf = Sᵀf − G·(f₁..₃ + f₄..₆)`.
-fn b_transpose_times(gt: &SMatrix<f64, 3, 12>, f: &SVector<f64, 7>) -> Vector12 {
-    let ms = f.fixed_rows::<3>(1) + f.fixed_rows::<3>(4);
-    let mut out = Vector12::zeros();
-    out[0] = -f[0];
-    out[6] = f[0];
-    for i in 0..3 {
-        out[3 + i] = f[1 + i];
-        out[9 + i] = f[4 + i];
-    }
-    // (No unary minus on nalgebra matrices here: it compiles to a slow element-wise loop.)
-    out -= gt.tr_mul(&ms);
-    out
-}
-
-/// `Bᵀ·K·B` (12×12) for a 7×7 `K` without forming `B` (see [`b_transpose_times`]):
-/// `Y = K·B = K·S − (K₋,₁..₃ + K₋,₄..₆)·Gᵀ`, then `Bᵀ·Y = Sᵀ·Y − G·(Y₁..₃,₋ + Y₄..₆,₋)`
-/// (products accumulated in place by `gemm`, `Gᵀ` never transposed into a copy).
-/// About 700 multiply–adds instead of the 1 600 of the dense product.
-fn b_transpose_k_b(gt: &SMatrix<f64, 3, 12>, k: &SMatrix<f64, 7, 7>) -> Matrix12 {
-    let ksum = k.fixed_columns::<3>(1) + k.fixed_columns::<3>(4);
-    let mut y = SMatrix::<f64, 7, 12>::zeros();
-    for r in 0..7 {
-        y[(r, 0)] = -k[(r, 0)];
-        y[(r, 6)] = k[(r, 0)];
-        for i in 0..3 {
-            y[(r, 3 + i)] = k[(r, 1 + i)];
-            y[(r, 9 + i)] = k[(r, 4 + i)];
-        }
-    }
-    y.gemm(-1.0, &ksum, gt, 1.0);
-    let ysum = y.fixed_rows::<3>(1) + y.fixed_rows::<3>(4);
-    let mut out = Matrix12::zeros();
-    for c in 0..12 {
-        out[(0, c)] = -y[(0, c)];
-        out[(6, c)] = y[(0, c)];
-        for i in 0..3 {
-            out[(3 + i, c)] = y[(1 + i, c)];
-            out[(9 + i, c)] = y[(4 + i, c)];
-        }
-    }
-    out.gemm_tr(-1.0, gt, &ysum, 1.0);
-    out
 }

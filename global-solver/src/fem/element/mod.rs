@@ -4,6 +4,7 @@
 
 pub(crate) mod corotational;
 pub(crate) mod local;
+pub(crate) mod spin_map;
 
 pub use corotational::{
     element_response, CorotatedFrame, ElementNodes, ElementResponse, Matrix12, Vector12,
