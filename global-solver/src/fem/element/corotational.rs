@@ -282,7 +282,9 @@ impl CorotatedFrame {
         force: &mut Vector12,
         tangent: &mut Matrix12,
     ) {
-        let (fa, ka) = self.spin_force_and_tangent(local_force, local_tangent);
+        let mut fa = SVector::<f64, 7>::zeros();
+        let mut ka = SMatrix::<f64, 7, 7>::zeros();
+        self.spin_force_and_tangent(local_force, local_tangent, &mut fa, &mut ka);
         let g = self.spin_coefficients();
         let f_local = b_transpose_times(&g, &fa);
         let mut k_local = b_transpose_k_b(&g, &ka);
@@ -293,12 +295,15 @@ impl CorotatedFrame {
 
     /// Local rotations → local spins (the `B_a` map, `T_s⁻¹` of each end rotation): the
     /// forces `f_a = B_aᵀ·f_l` and the tangent `K_a = B_aᵀ k_l B_a + K_h`, where `K_h` is the
-    /// derivative of `T_s⁻ᵀ(θ̄)` at fixed end moments.
+    /// derivative of `T_s⁻ᵀ(θ̄)` at fixed end moments; written into `fa` and `ka` (zero on
+    /// entry).
     fn spin_force_and_tangent(
         &self,
         local_force: &SVector<f64, 7>,
         local_tangent: &SMatrix<f64, 7, 7>,
-    ) -> (SVector<f64, 7>, SMatrix<f64, 7, 7>) {
+        fa: &mut SVector<f64, 7>,
+        ka: &mut SMatrix<f64, 7, 7>,
+    ) {
         let kin = &self.kin;
         let m1 = local_force.fixed_rows::<3>(1).into_owned();
         let m2 = local_force.fixed_rows::<3>(4).into_owned();
@@ -306,12 +311,10 @@ impl CorotatedFrame {
         let (ti2, dh2) = inverse_tangent_and_derivative(&kin.theta2, &m2);
         // B_a = diag(1, T₁⁻¹, T₂⁻¹): f_a = B_aᵀ f_l and B_aᵀ k_l B_a block by block.
         let ti = [ti1, ti2];
-        let mut fa = SVector::<f64, 7>::zeros();
         fa[0] = local_force[0];
         fa.fixed_rows_mut::<3>(1).copy_from(&(ti1.transpose() * m1));
         fa.fixed_rows_mut::<3>(4).copy_from(&(ti2.transpose() * m2));
         let k = local_tangent;
-        let mut ka = SMatrix::<f64, 7, 7>::zeros();
         ka[(0, 0)] = k[(0, 0)];
         for (a, ta) in ti.iter().enumerate() {
             let oa = 1 + 3 * a;
@@ -335,7 +338,6 @@ impl CorotatedFrame {
             let mut b = ka.fixed_view_mut::<3, 3>(4, 4);
             b += kh2;
         }
-        (fa, ka)
     }
 
     /// The geometric terms of the chord's rotation (all local, independent rows and columns):
@@ -386,38 +388,40 @@ impl CorotatedFrame {
             [grad_q(g, &pa, 0, 0), grad_q(g, &pa, 0, 2)],
             [grad_q(g, &pb, 1, 0), grad_q(g, &pb, 1, 2)],
         ];
-        let dqx = (gq[0][0] + gq[1][0]) * 0.5;
-        let dqy = (gq[0][1] + gq[1][1] + gp[0][1] + gp[1][1]) * 0.5;
-        // ∇(num/q_y) from ∇num, with value num/q_y.
-        let d_ratio = |dnum: Vector9, value: f64| (dnum - dqy * value) / q[1];
         let c = twist_coefficients(&q, &qa, &qb, &pa, &pb);
-        let d_eta = d_ratio(dqx, eta);
-        let d_trans = d_ratio((gp[0][0] + gp[1][0]) * 0.5, c.translation);
-        let row2 = (d_eta / ln + d_inv_ln * eta) * ms[0] + d_inv_ln * ms[1];
-        let row1 = (d_trans / ln + d_inv_ln * c.translation) * (-ms[0]) - d_inv_ln * ms[2];
-        let spin_row = |i: usize, k: usize| {
-            let d = match k {
-                0 => d_ratio((gq[i][1] + gp[i][1]) * 0.5, c.spin[i][0]),
-                1 => d_ratio(gq[i][0] * -0.5, c.spin[i][1]),
-                _ => d_ratio(gp[i][0] * -0.5, c.spin[i][2]),
-            };
-            d * ms[0]
-        };
-        // (independent row, values); the rows 8 and 7 (node 2's translation) are the
+        let (q_y, t, s) = (q[1], c.translation, c.spin);
+        // Column by column (every entry in registers), each in the order of the vector
+        // expressions ∇qₓ = ½(∇q₁ₓ + ∇q₂ₓ), ∇q_y = ½(∇q₁_y + ∇q₂_y + ∇p₁_z + ∇p₂_z),
+        // ∇(num/q_y) = (∇num − ∇q_y·num/q_y)/q_y, and the rows of A:
+        //   row 2 = (∇η/lₙ + ∇(1/lₙ)·η)·m_sx + ∇(1/lₙ)·m_sy,
+        //   row 1 = −(∇t/lₙ + ∇(1/lₙ)·t)·m_sx − ∇(1/lₙ)·m_sz  (t = c.translation),
+        //   spin rows ∇(spin coefficient)·m_sx; rows 8 and 7 (node 2's translation) are the
         // negatives of rows 2 and 1 and follow from them in `to_global`.
-        let rows: [(usize, Vector9); 8] = [
-            (2, row2),
-            (1, row1),
-            (3, spin_row(0, 0)),
-            (4, spin_row(0, 1)),
-            (5, spin_row(0, 2)),
-            (6, spin_row(1, 0)),
-            (7, spin_row(1, 1)),
-            (8, spin_row(1, 2)),
-        ];
-        for (i, v) in rows {
-            for col in 0..9 {
-                k_local[(i, col)] -= v[col];
+        for col in 0..9 {
+            let dil = d_inv_ln[col];
+            let (gq1x, gq1y) = (gq[0][0][col], gq[0][1][col]);
+            let (gq2x, gq2y) = (gq[1][0][col], gq[1][1][col]);
+            let (gp1x, gp1z) = (gp[0][0][col], gp[0][1][col]);
+            let (gp2x, gp2z) = (gp[1][0][col], gp[1][1][col]);
+            let dqx = (gq1x + gq2x) * 0.5;
+            let dqy = (gq1y + gq2y + gp1z + gp2z) * 0.5;
+            let d_ratio = |dnum: f64, value: f64| (dnum - dqy * value) / q_y;
+            let d_eta = d_ratio(dqx, eta);
+            let d_trans = d_ratio((gp1x + gp2x) * 0.5, t);
+            let row2 = (d_eta / ln + dil * eta) * ms[0] + dil * ms[1];
+            let row1 = (d_trans / ln + dil * t) * (-ms[0]) - dil * ms[2];
+            let spin = [
+                d_ratio((gq1y + gp1z) * 0.5, s[0][0]) * ms[0],
+                d_ratio(gq1x * -0.5, s[0][1]) * ms[0],
+                d_ratio(gp1x * -0.5, s[0][2]) * ms[0],
+                d_ratio((gq2y + gp2z) * 0.5, s[1][0]) * ms[0],
+                d_ratio(gq2x * -0.5, s[1][1]) * ms[0],
+                d_ratio(gp2x * -0.5, s[1][2]) * ms[0],
+            ];
+            k_local[(2, col)] -= row2;
+            k_local[(1, col)] -= row1;
+            for (i, v) in spin.iter().enumerate() {
+                k_local[(3 + i, col)] -= v;
             }
         }
     }
