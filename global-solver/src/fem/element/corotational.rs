@@ -436,38 +436,50 @@ impl CorotatedFrame {
         force: &mut Vector12,
         tangent: &mut Matrix12,
     ) {
-        // Full block of each independent block: u₁, w₁, w₂ (u₂ = −u₁).
-        const FULL: [usize; 3] = [0, 1, 3];
         let rr = self.kin.rr;
         let rt = rr.transpose();
-        for (blk, &fb) in FULL.iter().enumerate() {
-            let v = rr * f_local.fixed_rows::<3>(3 * blk);
-            for r in 0..3 {
-                force[3 * fb + r] = v[r];
-                if blk == 0 {
-                    force[6 + r] = -v[r];
-                }
-            }
+        let u1 = rr * f_local.fixed_rows::<3>(0);
+        force.fixed_rows_mut::<3>(0).copy_from(&u1);
+        force
+            .fixed_rows_mut::<3>(3)
+            .copy_from(&(rr * f_local.fixed_rows::<3>(3)));
+        for r in 0..3 {
+            force[6 + r] = -u1[r];
         }
-        for (bi, &fi) in FULL.iter().enumerate() {
-            for (bj, &fj) in FULL.iter().enumerate() {
+        force
+            .fixed_rows_mut::<3>(9)
+            .copy_from(&(rr * f_local.fixed_rows::<3>(6)));
+        // Full block of each independent block: u₁, w₁, w₂; u₂ = −u₁ by translation invariance.
+        const FULL: [usize; 3] = [0, 1, 3];
+        for bi in 0..3 {
+            for bj in 0..3 {
                 let blk = rr * k_local.fixed_view::<3, 3>(3 * bi, 3 * bj) * rt;
-                for c in 0..3 {
-                    for r in 0..3 {
-                        let x = blk[(r, c)];
-                        tangent[(3 * fi + r, 3 * fj + c)] = x;
-                        if bi == 0 {
-                            tangent[(6 + r, 3 * fj + c)] = -x;
-                        }
-                        if bj == 0 {
-                            tangent[(3 * fi + r, 6 + c)] = -x;
-                        }
-                        if bi == 0 && bj == 0 {
-                            tangent[(6 + r, 6 + c)] = x;
-                        }
-                    }
+                let (fi, fj) = (FULL[bi], FULL[bj]);
+                put_block(tangent, fi, fj, &blk, false);
+                if bi == 0 {
+                    put_block(tangent, 2, fj, &blk, true);
+                }
+                if bj == 0 {
+                    put_block(tangent, fi, 2, &blk, true);
+                }
+                if bi == 0 && bj == 0 {
+                    put_block(tangent, 2, 2, &blk, false);
                 }
             }
         }
+    }
+}
+
+/// Write `blk` (or `−blk`) into the 3×3 block `(fi, fj)` of `tangent` (scalar negations: no
+/// unary minus on an nalgebra matrix, see `b_transpose_times` in the spin map).
+#[inline(always)]
+fn put_block(tangent: &mut Matrix12, fi: usize, fj: usize, blk: &Matrix3<f64>, negative: bool) {
+    let mut dst = tangent.fixed_view_mut::<3, 3>(3 * fi, 3 * fj);
+    if negative {
+        for (d, x) in dst.iter_mut().zip(blk.iter()) {
+            *d = -*x;
+        }
+    } else {
+        dst.copy_from(blk);
     }
 }
