@@ -451,10 +451,9 @@ impl CorotatedFrame {
             .copy_from(&(rr * f_local.fixed_rows::<3>(6)));
         // Full block of each independent block: u₁, w₁, w₂; u₂ = −u₁ by translation invariance.
         const FULL: [usize; 3] = [0, 1, 3];
-        for bi in 0..3 {
-            for bj in 0..3 {
+        for (bi, &fi) in FULL.iter().enumerate() {
+            for (bj, &fj) in FULL.iter().enumerate() {
                 let blk = rr * k_local.fixed_view::<3, 3>(3 * bi, 3 * bj) * rt;
-                let (fi, fj) = (FULL[bi], FULL[bj]);
                 put_block(tangent, fi, fj, &blk, false);
                 if bi == 0 {
                     put_block(tangent, 2, fj, &blk, true);
