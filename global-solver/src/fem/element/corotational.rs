@@ -469,8 +469,9 @@ impl CorotatedFrame {
     }
 }
 
-/// Write `blk` (or `−blk`) into the 3×3 block `(fi, fj)` of `tangent` (scalar negations: no
-/// unary minus on an nalgebra matrix, see `b_transpose_times` in the spin map).
+/// Write `blk` (or `−blk`) into the 3×3 block `(fi, fj)` of `tangent` (scalar negations: a
+/// unary minus on an nalgebra matrix compiles to a slow element-wise loop, BENCHMARKS.md
+/// session 4).
 #[inline(always)]
 fn put_block(tangent: &mut Matrix12, fi: usize, fj: usize, blk: &Matrix3<f64>, negative: bool) {
     let mut dst = tangent.fixed_view_mut::<3, 3>(3 * fi, 3 * fj);
