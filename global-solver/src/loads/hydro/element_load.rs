@@ -399,13 +399,19 @@ fn add_position_derivative_whole_chord(
     let (w, wg, n, fl, pl) = (g.w, g.wg, g.n, g.fluid, g.load);
     let f = pl.force_n_per_m;
     let d_t = pl.d_force_d_tangent * c.p / c.length;
+    // A uniform fluid (still water, a uniform current, the cached waves) has no gradients:
+    // their terms are exact zeros and are left out (the same numbers).
+    let velocity_gradient = fl.velocity_gradient != Matrix3::zeros();
+    let acceleration_gradient = fl.acceleration_gradient != Matrix3::zeros();
     for b in 0..2 {
         let dw = w * (c.span * SIGMA[b] * c.t);
-        let du = fl.velocity_gradient * n[b];
-        let da = fl.acceleration_gradient * n[b];
-        let df = SIGMA[b] * d_t
-            + pl.d_force_d_relative_velocity * du
-            + pl.d_force_d_fluid_acceleration * da;
+        let mut df = SIGMA[b] * d_t;
+        if velocity_gradient {
+            df += pl.d_force_d_relative_velocity * (fl.velocity_gradient * n[b]);
+        }
+        if acceleration_gradient {
+            df += pl.d_force_d_fluid_acceleration * (fl.acceleration_gradient * n[b]);
+        }
         for (a, &n_a) in n.iter().enumerate() {
             let blk_val = n_a * f * dw.transpose() + wg * n_a * df;
             let mut blk = out.fixed_view_mut::<3, 3>(3 * a, 3 * b);

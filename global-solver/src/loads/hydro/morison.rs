@@ -189,8 +189,11 @@ pub fn point_load(
         d_u += 2.0 * ca * s.abs() * t * t.transpose();
         d_t += ca * (2.0 * s.abs() * t * u.transpose() + s.abs() * s * Matrix3::identity());
     }
-    force += mf * (fluid_acceleration - ta * t);
-    d_t -= mf * (ta * Matrix3::identity() + t * fluid_acceleration.transpose());
+    // Fluid inertia (left out in a fluid at rest or in uniform motion: exact zeros then).
+    if *fluid_acceleration != Vector3::zeros() {
+        force += mf * (fluid_acceleration - ta * t);
+        d_t -= mf * (ta * Matrix3::identity() + t * fluid_acceleration.transpose());
+    }
     PointLoad {
         force_n_per_m: force,
         d_force_d_relative_velocity: d_u,

@@ -161,23 +161,25 @@ pub fn piecewise_element_load<F: ChordFluid + ?Sized>(
     options: &LoadOptions,
     break_heights_m: &[f64],
 ) -> ElementHydroLoad {
+    let (z1, z2) = (chord.position_m[0].z, chord.position_m[1].z);
+    let mut cuts = false;
+    for_each_cut(break_heights_m, z1, z2, |_| cuts = true);
+    if !cuts {
+        // One piece: the element's load as it comes, nothing zeroed or summed.
+        return element_load(section, chord, fluid, options);
+    }
     let mut total = ElementHydroLoad::zero();
     let mut start = None::<f64>;
-    for_each_cut(
-        break_heights_m,
-        chord.position_m[0].z,
-        chord.position_m[1].z,
-        |xi| {
-            let a = start.unwrap_or(0.0);
-            add_piece(
-                &mut total,
-                &piece_load(section, chord, fluid, options, a, xi),
-                a,
-                xi,
-            );
-            start = Some(xi);
-        },
-    );
+    for_each_cut(break_heights_m, z1, z2, |xi| {
+        let a = start.unwrap_or(0.0);
+        add_piece(
+            &mut total,
+            &piece_load(section, chord, fluid, options, a, xi),
+            a,
+            xi,
+        );
+        start = Some(xi);
+    });
     match start {
         None => element_load(section, chord, fluid, options),
         Some(a) => {

@@ -229,7 +229,7 @@ pub struct ElementContact {
 }
 
 impl ElementContact {
-    fn clear(reaction: [f64; 2], penetration: [f64; 2]) -> Self {
+    pub(crate) fn clear(reaction: [f64; 2], penetration: [f64; 2]) -> Self {
         ElementContact {
             force: SVector::zeros(),
             d_force: SMatrix::zeros(),
@@ -246,7 +246,10 @@ impl ElementContact {
 
 /// The sub-intervals of [0, 1] where `gap` < 0, from the signs at `SAMPLES` + 1 points, each
 /// sign change refined by bisection to round-off.
-pub(crate) fn penetrating_intervals(gap: &dyn Fn(f64) -> f64, out: &mut Vec<(f64, f64)>) {
+pub(crate) fn penetrating_intervals<G: Fn(f64) -> f64 + ?Sized>(
+    gap: &G,
+    out: &mut Vec<(f64, f64)>,
+) {
     out.clear();
     let mut prev = (0.0, gap(0.0));
     let mut start = (prev.1 < 0.0).then_some(0.0);
@@ -268,7 +271,7 @@ pub(crate) fn penetrating_intervals(gap: &dyn Fn(f64) -> f64, out: &mut Vec<(f64
 }
 
 /// A root of `gap` between `a` and `b` (signs differ), to round-off.
-fn bisect(gap: &dyn Fn(f64) -> f64, a: (f64, f64), b: (f64, f64)) -> f64 {
+fn bisect<G: Fn(f64) -> f64 + ?Sized>(gap: &G, a: (f64, f64), b: (f64, f64)) -> f64 {
     let (mut lo, mut hi) = (a, b);
     for _ in 0..60 {
         let mid = 0.5 * (lo.0 + hi.0);
@@ -342,13 +345,59 @@ pub fn element_hermite_contact<S: SeabedSurface + ?Sized>(
     offset_m: f64,
     line_ends: [bool; 2],
 ) -> ElementContact {
+    let mut out = ElementContact::clear([0.0; 2], [0.0; 2]);
+    hermite_contact_into(
+        seabed,
+        shape,
+        contact_diameter_m,
+        normal_stiffness_n_per_m3,
+        offset_m,
+        line_ends,
+        &mut out,
+    );
+    out
+}
+
+/// The nodal reactions k·D·max(δ_a, 0) of the element x₁–x₂ when it is certainly clear of a
+/// plane seabed — both ends clear by more than 0.6·L, a bound of the distance between any
+/// Hermite curve on that chord and the chord (the bow bound of [`element_hermite_contact`]
+/// is at most 4/27·L·(2 + 2) = 0.593·L): one bounding test, no shape built. None when the
+/// element may touch (then [`element_hermite_contact`] decides, with the same result).
+pub(crate) fn certainly_clear<S: SeabedSurface + ?Sized>(
+    seabed: &S,
+    x: [&Vector3<f64>; 2],
+    c: f64,
+    offset_m: f64,
+) -> Option<[f64; 2]> {
+    if !seabed.is_plane() {
+        return None;
+    }
+    let gap = [seabed.clearance(x[0]).gap_m, seabed.clearance(x[1]).gap_m];
+    let delta = [offset_m - gap[0], offset_m - gap[1]];
+    let length = (x[1] - x[0]).norm();
+    (-delta[0].max(delta[1]) > 0.6 * length + TOUCHING_GAP_M)
+        .then(|| [c * delta[0].max(0.0), c * delta[1].max(0.0)])
+}
+
+/// [`element_hermite_contact`] written into `out` (every field set): the line assembly keeps
+/// the contacts of the touching elements in its own buffers instead of moving them.
+pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
+    seabed: &S,
+    shape: &HermiteShape,
+    contact_diameter_m: f64,
+    normal_stiffness_n_per_m3: f64,
+    offset_m: f64,
+    line_ends: [bool; 2],
+    out: &mut ElementContact,
+) {
     let c = normal_stiffness_n_per_m3 * contact_diameter_m;
     let ends = [seabed.clearance(&shape.x[0]), seabed.clearance(&shape.x[1])];
     let delta = [offset_m - ends[0].gap_m, offset_m - ends[1].gap_m];
     let reaction = [c * delta[0].max(0.0), c * delta[1].max(0.0)];
+    *out = ElementContact::clear(reaction, delta);
     // A plane seabed: the curve is within the bow bound of its chord, whose gap is linear.
     if seabed.is_plane() && -delta[0].max(delta[1]) > shape.bow_bound_m() + TOUCHING_GAP_M {
-        return ElementContact::clear(reaction, delta);
+        return;
     }
     // Touching within TOUCHING_GAP_M counts as contact (zero force, full tangent), so that a
     // pipe laid exactly on the seabed is supported in the tangent (as the chord contact at
@@ -357,9 +406,8 @@ pub fn element_hermite_contact<S: SeabedSurface + ?Sized>(
     let mut intervals = Vec::with_capacity(2);
     penetrating_intervals(&gap, &mut intervals);
     if intervals.is_empty() {
-        return ElementContact::clear(reaction, delta);
+        return;
     }
-    let mut out = ElementContact::clear(reaction, delta);
     out.touching = true;
     let l = shape.length_m;
     let dl = shape.d_length();
@@ -387,13 +435,14 @@ pub fn element_hermite_contact<S: SeabedSurface + ?Sized>(
             // ∂q/∂x = c(−n nᵀ + δ ∂n/∂x).
             let dq_dx: Matrix3<f64> =
                 c * (pen * cl.d_normal_d_x - cl.normal * cl.normal.transpose());
+            // ∂δ/∂q = −nᵀB.
+            let bt_n: SVector<f64, 12> = bm.transpose() * cl.normal;
             let (btq, d_btq) = shape.b_transpose_times(&h, &q);
             q_mean += w * q;
             d_q_mean += (w * dq_dx) * bm;
             load += w * btq;
-            out.d_force += (w * l) * (bm.transpose() * dq_dx * bm + d_btq);
-            // ∂δ/∂q = −nᵀB.
-            let d_pen: SVector<f64, 12> = -(bm.transpose() * cl.normal);
+            add_gauss_point_tangent(&mut out.d_force, w * l, &bm, &dq_dx, &cl, c, &bt_n, &d_btq);
+            let d_pen: SVector<f64, 12> = -bt_n;
             for (k, hk) in [h[0], h[1]].into_iter().enumerate() {
                 nodal[k] += w * c * pen * hk;
                 d_nodal[k] += (w * c * hk) * d_pen;
@@ -403,7 +452,7 @@ pub fn element_hermite_contact<S: SeabedSurface + ?Sized>(
     }
     out.force = l * load;
     out.d_force += load * dl.transpose();
-    remove_mean_moments(shape, &q_mean, &d_q_mean, line_ends, &mut out);
+    remove_mean_moments(shape, &q_mean, &d_q_mean, line_ends, out);
     for k in 0..2 {
         out.nodal_normal_force_n[k] = l * nodal[k];
         out.d_nodal_normal_force[k] = l * d_nodal[k] + nodal[k] * dl;
@@ -411,8 +460,35 @@ pub fn element_hermite_contact<S: SeabedSurface + ?Sized>(
         out.nodal_contact_length_m[k] = l * lk;
         out.d_nodal_contact_length[k] = lk * dl;
     }
-    add_contact_end_motion(seabed, shape, &intervals, &mut out);
-    out
+    add_contact_end_motion(seabed, shape, &intervals, out);
+}
+
+/// One Gauss point's share `wl`·(Bᵀ·∂q/∂x·B + ∂(Bᵀq)/∂q) of the tangent, into `d_force`.
+/// Where the seabed normal is locally constant (∂n/∂x = 0: flat, plane, profile segment)
+/// ∂q/∂x = −c·n·nᵀ and Bᵀ·∂q/∂x·B = −c·(Bᵀn)(Bᵀn)ᵀ, a rank-one product of `bt_n` = Bᵀn
+/// (144 products instead of the dense 12×3·3×3·3×12; the same numbers on a flat seabed,
+/// round-off apart on an inclined one); otherwise the dense product.
+#[allow(clippy::too_many_arguments)]
+fn add_gauss_point_tangent(
+    d_force: &mut SMatrix<f64, 12, 12>,
+    wl: f64,
+    bm: &SMatrix<f64, 3, 12>,
+    dq_dx: &Matrix3<f64>,
+    cl: &super::surface::Clearance,
+    c: f64,
+    bt_n: &SVector<f64, 12>,
+    d_btq: &SMatrix<f64, 12, 12>,
+) {
+    if cl.d_normal_d_x != Matrix3::zeros() {
+        *d_force += wl * (bm.transpose() * dq_dx * bm + d_btq);
+        return;
+    }
+    let g: SVector<f64, 12> = bt_n * (-c);
+    for j in 0..12 {
+        for i in 0..12 {
+            d_force[(i, j)] += wl * (g[i] * bt_n[j] + d_btq[(i, j)]);
+        }
+    }
 }
 
 /// The part of ∂(nodal contact length)/∂q from the motion of the contact ends: at a root

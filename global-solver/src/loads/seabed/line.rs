@@ -19,7 +19,7 @@ use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
 use super::friction::{FrictionAnchor, SeabedFriction};
-use super::hermite::{element_hermite_contact, ElementContact, HermiteShape};
+use super::hermite::{certainly_clear, hermite_contact_into, ElementContact, HermiteShape};
 use super::normal::element_normal_contact;
 use super::surface::SeabedSurface;
 
@@ -178,26 +178,35 @@ impl From<([usize; 2], f64)> for ContactElement {
     }
 }
 
-/// The normal contact of `el` at `positions`, on its Hermite shape or its chord.
+/// The normal contact of `el` at `positions`, on its Hermite shape or its chord: `Err` with
+/// the nodal reactions (k·D·max(δ, 0), for output) when no part of it touches, else `Ok`
+/// with the contact written into `out`. An element clear of a plane seabed by more than its
+/// reach is settled by one bounding test ([`certainly_clear`]), nothing built or moved.
 fn element_contact<S: SeabedSurface + ?Sized>(
     seabed: &S,
     k: f64,
     positions: &[Vector3<f64>],
     el: &ContactElement,
-) -> ElementContact {
+    out: &mut ElementContact,
+) -> Result<(), [f64; 2]> {
     let [n1, n2] = el.nodes;
     let (x1, x2) = (positions[n1], positions[n2]);
     match el.tangents {
         Some([t1, t2]) => {
+            let c = k * el.contact_diameter_m;
+            if let Some(reaction) = certainly_clear(seabed, [&x1, &x2], c, el.offset_m) {
+                return Err(reaction);
+            }
             let shape = HermiteShape::new(x1, x2, t1, t2);
-            element_hermite_contact(
+            hermite_contact_into(
                 seabed,
                 &shape,
                 el.contact_diameter_m,
                 k,
                 el.offset_m,
                 el.line_ends,
-            )
+                out,
+            );
         }
         None => {
             let c = if el.offset_m == 0.0 {
@@ -208,7 +217,7 @@ fn element_contact<S: SeabedSurface + ?Sized>(
                 let n = seabed.clearance(&x1).normal * el.offset_m;
                 element_normal_contact(seabed, &(x1 - n), &(x2 - n), el.contact_diameter_m, k)
             };
-            let mut out = ElementContact {
+            *out = ElementContact {
                 force: Default::default(),
                 d_force: Default::default(),
                 nodal_normal_force_n: c.nodal_normal_force_n,
@@ -237,8 +246,12 @@ fn element_contact<S: SeabedSurface + ?Sized>(
                         .copy_from(&c.d_force_d_x.fixed_view::<3, 3>(3 * a, 3 * b));
                 }
             }
-            out
         }
+    }
+    if out.touching {
+        Ok(())
+    } else {
+        Err(out.reaction_n_per_m)
     }
 }
 
@@ -246,7 +259,15 @@ fn element_contact<S: SeabedSurface + ?Sized>(
 /// and its per-node outputs.
 #[derive(Debug, Clone, Default)]
 pub struct SeabedScratch {
-    elements: Vec<([usize; 2], Option<ElementContact>)>,
+    /// Every element's nodes, and the index in `contacts` of its contact if it touches.
+    elements: Vec<([usize; 2], Option<usize>)>,
+    /// The contacts of the touching elements (a pool: grown, never shrunk; the first
+    /// `touching` are this evaluation's).
+    contacts: Vec<ElementContact>,
+    touching: usize,
+    /// The elements as the seabed sees them, and how many elements meet at each node.
+    contact_elements: Vec<ContactElement>,
+    elements_at_node: Vec<u8>,
     normal_force_n: Vec<f64>,
     contact_length_m: Vec<f64>,
     pipe_direction: Vec<Vector3<f64>>,
@@ -260,6 +281,10 @@ impl SeabedScratch {
     pub fn new(nodes: usize, elements: usize) -> Self {
         SeabedScratch {
             elements: Vec::with_capacity(elements),
+            contacts: Vec::new(),
+            touching: 0,
+            contact_elements: Vec::with_capacity(elements),
+            elements_at_node: vec![0; nodes],
             normal_force_n: vec![0.0; nodes],
             contact_length_m: vec![0.0; nodes],
             pipe_direction: vec![Vector3::zeros(); nodes],
@@ -294,6 +319,7 @@ impl SeabedScratch {
 
     fn reset(&mut self, nodes: usize) {
         self.elements.clear();
+        self.touching = 0;
         for v in [
             &mut self.normal_force_n,
             &mut self.reaction_n_per_m,
@@ -353,7 +379,8 @@ pub fn assemble_line_seabed<S, A, I>(
 }
 
 /// Normal contact of every chord; accumulates pipe directions, nodal normal forces and
-/// reactions, and keeps the contacts for the coupling pass.
+/// reactions, and keeps the contacts of the touching elements for the coupling pass (in the
+/// scratch's pool: no contact is moved).
 fn normal_pass<S, A, I>(
     seabed: &S,
     k: f64,
@@ -367,53 +394,81 @@ fn normal_pass<S, A, I>(
     I: IntoIterator,
     I::Item: Into<ContactElement>,
 {
-    let mut elements: Vec<ContactElement> = elements.into_iter().map(Into::into).collect();
-    let mut count = vec![0u8; positions.len()];
-    for el in &elements {
+    let mut els = std::mem::take(&mut scratch.contact_elements);
+    els.clear();
+    els.extend(elements.into_iter().map(Into::into));
+    let count = &mut scratch.elements_at_node;
+    count.clear();
+    count.resize(positions.len(), 0);
+    for el in &els {
         for n in el.nodes {
             count[n] = count[n].saturating_add(1);
         }
     }
-    for el in &mut elements {
+    for el in &mut els {
         el.line_ends = el.nodes.map(|n| count[n] == 1);
     }
-    for el in elements {
+    for el in &els {
         let pair = el.nodes;
         let [n1, n2] = pair;
         let chord = positions[n2] - positions[n1];
         scratch.pipe_direction[n1] += chord;
         scratch.pipe_direction[n2] += chord;
-        let c = element_contact(seabed, k, positions, &el);
-        for (a, &n) in pair.iter().enumerate() {
-            scratch.reaction_n_per_m[n] = scratch.reaction_n_per_m[n].max(c.reaction_n_per_m[a]);
+        if scratch.contacts.len() == scratch.touching {
+            scratch
+                .contacts
+                .push(ElementContact::clear([0.0; 2], [0.0; 2]));
         }
-        if c.touching {
-            for (a, &n) in pair.iter().enumerate() {
-                scratch.normal_force_n[n] += c.nodal_normal_force_n[a];
-                scratch.contact_length_m[n] += c.nodal_contact_length_m[a];
-                for (i, dofs) in DOFS.iter().enumerate() {
-                    let load = c.force.fixed_rows::<3>(6 * a + 3 * i).into_owned();
-                    if el.tangents.is_some() || i == 0 {
-                        out.add_load(n, *dofs, &load);
+        let c = &mut scratch.contacts[scratch.touching];
+        // (The slot holds an earlier contact unless this one touches.)
+        let contact = element_contact(seabed, k, positions, el, c);
+        let reaction = match contact {
+            Ok(()) => c.reaction_n_per_m,
+            Err(reaction) => reaction,
+        };
+        for (a, &n) in pair.iter().enumerate() {
+            scratch.reaction_n_per_m[n] = scratch.reaction_n_per_m[n].max(reaction[a]);
+        }
+        if contact.is_err() {
+            scratch.elements.push((pair, None));
+            continue;
+        }
+        for (a, &n) in pair.iter().enumerate() {
+            scratch.normal_force_n[n] += c.nodal_normal_force_n[a];
+            scratch.contact_length_m[n] += c.nodal_contact_length_m[a];
+        }
+        add_contact_load(c, el, out);
+        scratch.elements.push((pair, Some(scratch.touching)));
+        scratch.touching += 1;
+    }
+    scratch.contact_elements = els;
+}
+
+/// The forces (and moments, on the Hermite shape) of the touching contact `c` of `el` and
+/// their derivatives, into `out`.
+fn add_contact_load<A: SeabedAssembly>(c: &ElementContact, el: &ContactElement, out: &mut A) {
+    let pair = el.nodes;
+    for (a, &n) in pair.iter().enumerate() {
+        for (i, dofs) in DOFS.iter().enumerate() {
+            let load = c.force.fixed_rows::<3>(6 * a + 3 * i).into_owned();
+            if el.tangents.is_some() || i == 0 {
+                out.add_load(n, *dofs, &load);
+            }
+        }
+        for (b, &m) in pair.iter().enumerate() {
+            for (i, ri) in DOFS.iter().enumerate() {
+                for (j, cj) in DOFS.iter().enumerate() {
+                    if el.tangents.is_none() && (i > 0 || j > 0) {
+                        continue;
                     }
-                }
-                for (b, &m) in pair.iter().enumerate() {
-                    for (i, ri) in DOFS.iter().enumerate() {
-                        for (j, cj) in DOFS.iter().enumerate() {
-                            if el.tangents.is_none() && (i > 0 || j > 0) {
-                                continue;
-                            }
-                            let block = c
-                                .d_force
-                                .fixed_view::<3, 3>(6 * a + 3 * i, 6 * b + 3 * j)
-                                .into_owned();
-                            out.add_load_derivative((n, *ri), (m, *cj), &block);
-                        }
-                    }
+                    let block = c
+                        .d_force
+                        .fixed_view::<3, 3>(6 * a + 3 * i, 6 * b + 3 * j)
+                        .into_owned();
+                    out.add_load_derivative((n, *ri), (m, *cj), &block);
                 }
             }
         }
-        scratch.elements.push((pair, c.touching.then_some(c)));
     }
 }
 
@@ -459,6 +514,7 @@ fn friction_pass<S, A>(
 fn coupling_pass<A: SeabedAssembly>(scratch: &SeabedScratch, out: &mut A) {
     for (pair, contact) in &scratch.elements {
         let [n1, n2] = *pair;
+        let contact = contact.map(|i| &scratch.contacts[i]);
         for n in [n1, n2] {
             let dt = scratch.d_force_d_direction[n];
             if dt != Matrix3::zeros() {

@@ -258,8 +258,17 @@ impl SeabedSurface for Seabed {
     }
 
     fn clearance(&self, x: &Vector3<f64>) -> Clearance {
-        if let Seabed::Grid(g) = self {
-            return g.clearance(x);
+        match self {
+            Seabed::Grid(g) => return g.clearance(x),
+            // n = e_z, p = (0, 0, z_m): n·(x − p) is exactly z − z_m.
+            Seabed::Flat { z_m } => {
+                return Clearance {
+                    gap_m: x.z - z_m,
+                    normal: Vector3::z(),
+                    d_normal_d_x: Matrix3::zeros(),
+                }
+            }
+            _ => {}
         }
         let (p, n) = self.point_and_normal(x.x, x.y);
         Clearance {

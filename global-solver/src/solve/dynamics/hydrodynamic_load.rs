@@ -296,13 +296,26 @@ impl DynamicLoad for HydrodynamicLoad {
             if h.wet_length_m == 0.0 {
                 continue;
             }
-            let dof = |a: usize| DOF_PER_NODE * nodes[a / 3] + a % 3;
-            for a in 0..6 {
-                out.add_force(dof(a), h.force_n[a]);
-                for b in 0..6 {
-                    out.add_d_force_d_position(dof(a), dof(b), h.d_force_d_x[(a, b)]);
-                    out.add_d_force_d_velocity(dof(a), dof(b), h.d_force_d_v[(a, b)]);
-                }
+            add_element_load(out, *nodes, &h);
+        }
+    }
+}
+
+/// The force of `h` on the translations of the element's `nodes` and its derivatives, into
+/// `out`. The exact zeros of the derivatives are skipped (adding them changes no entry): a
+/// line moving in a plane has four in every 3×3 block, a dry-side or still element more.
+fn add_element_load(out: &mut LoadOutput<'_>, nodes: [usize; 2], h: &ElementHydroLoad) {
+    let dofs: [usize; 6] = std::array::from_fn(|a| DOF_PER_NODE * nodes[a / 3] + a % 3);
+    for (a, &row) in dofs.iter().enumerate() {
+        out.add_force(row, h.force_n[a]);
+        for (b, &col) in dofs.iter().enumerate() {
+            let dx = h.d_force_d_x[(a, b)];
+            if dx != 0.0 {
+                out.add_d_force_d_position(row, col, dx);
+            }
+            let dv = h.d_force_d_v[(a, b)];
+            if dv != 0.0 {
+                out.add_d_force_d_velocity(row, col, dv);
             }
         }
     }
