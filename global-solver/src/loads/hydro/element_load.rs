@@ -255,15 +255,29 @@ pub fn element_load<F: ChordFluid + ?Sized>(
     options: &LoadOptions,
 ) -> ElementHydroLoad {
     let mut out = ElementHydroLoad::zero();
+    element_load_into(section, chord, fluid, options, &mut out);
+    out
+}
+
+/// [`element_load()`] written into `out` (every field set): the dynamics keeps one load
+/// buffer instead of moving a 117-number result per element.
+pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
+    section: &MorisonSection,
+    chord: &ChordMotion,
+    fluid: &F,
+    options: &LoadOptions,
+    out: &mut ElementHydroLoad,
+) {
+    *out = ElementHydroLoad::zero();
     let [x1, x2] = &chord.position_m;
     let [v1, v2] = &chord.velocity_m_per_s;
     let d = x2 - x1;
     let length = d.norm();
     if length <= 0.0 {
-        return out;
+        return;
     }
     let Some(wet) = wet_part(fluid, x1, x2) else {
-        return out;
+        return;
     };
     let t = d / length;
     let p = Matrix3::identity() - t * t.transpose();
@@ -327,7 +341,6 @@ pub fn element_load<F: ChordFluid + ?Sized>(
     if let Some(form) = options.added_mass {
         out.added_mass_kg = added_mass_matrix(section, length, &p, wet.xi, form);
     }
-    out
 }
 
 /// ∂d/∂x_b, and N_b'(ξ).

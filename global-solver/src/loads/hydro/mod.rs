@@ -19,7 +19,7 @@
 //! - [`element_load`](mod@element_load): the load on one element over its wet part, with
 //!   ∂F/∂x, ∂F/∂v and the added-mass matrix ([`element_load()`](element_load::element_load)).
 //! - [`piecewise`]: the same, split at the current profile's break points
-//!   ([`piecewise_element_load`]).
+//!   ([`piecewise_element_load`](piecewise::piecewise_element_load)).
 //! - [`vessel`], [`vessel_motion`]: the model file's `vessel` with displacement RAOs
 //!   ([`VesselSpec`]) and the hang-off motion it imposes ([`VesselMotion`]).
 //! - [`statics_load`]: the current drag in statics as a [`crate::loads::ElementLoad`]
@@ -76,7 +76,7 @@ pub use dispersion::wave_number;
 pub use element_load::{element_load, ChordMotion, ElementHydroLoad, LoadOptions, MassMatrixForm};
 pub use jonswap::JonswapSpectrum;
 pub use morison::{MorisonCoefficients, MorisonSection};
-pub use piecewise::piecewise_element_load;
+pub(crate) use piecewise::piecewise_element_load_into;
 pub use sea_state::SeaState;
 pub use statics_load::CurrentDrag;
 pub use vessel::{RaoTable, RotationRao, TranslationRao, VesselSpec};

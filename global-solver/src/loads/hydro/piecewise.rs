@@ -15,7 +15,9 @@
 use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use super::chord_fluid::{ChordFluid, ChordPointFluid, ChordSurface};
-use super::element_load::{element_load, ChordMotion, ElementHydroLoad, LoadOptions};
+use super::element_load::{
+    element_load, element_load_into, ChordMotion, ElementHydroLoad, LoadOptions,
+};
 use super::morison::MorisonSection;
 
 /// The part [a, b] of an element's fluid source, re-parametrised by ξ' ∈ [0, 1].
@@ -165,7 +167,6 @@ pub fn piecewise_element_load<F: ChordFluid + ?Sized>(
     let mut cuts = false;
     for_each_cut(break_heights_m, z1, z2, |_| cuts = true);
     if !cuts {
-        // One piece: the element's load as it comes, nothing zeroed or summed.
         return element_load(section, chord, fluid, options);
     }
     let mut total = ElementHydroLoad::zero();
@@ -191,5 +192,26 @@ pub fn piecewise_element_load<F: ChordFluid + ?Sized>(
             );
             total
         }
+    }
+}
+
+/// [`piecewise_element_load`] written into `out`: an element in one piece (no break point
+/// crossed, the usual case) is integrated straight into `out`, nothing zeroed, summed or
+/// moved.
+pub(crate) fn piecewise_element_load_into<F: ChordFluid + ?Sized>(
+    section: &MorisonSection,
+    chord: &ChordMotion,
+    fluid: &F,
+    options: &LoadOptions,
+    break_heights_m: &[f64],
+    out: &mut ElementHydroLoad,
+) {
+    let (z1, z2) = (chord.position_m[0].z, chord.position_m[1].z);
+    let mut cuts = false;
+    for_each_cut(break_heights_m, z1, z2, |_| cuts = true);
+    if cuts {
+        *out = piecewise_element_load(section, chord, fluid, options, break_heights_m);
+    } else {
+        element_load_into(section, chord, fluid, options, out);
     }
 }

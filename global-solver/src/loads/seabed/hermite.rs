@@ -415,7 +415,8 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
     let mut load = SVector::<f64, 12>::zeros();
     let mut nodal = [0.0; 2];
     let mut d_nodal = [SVector::<f64, 12>::zeros(); 2];
-    // q̄ = ∫q dξ and its derivative, for the lumped part of the moments.
+    // q̄ = ∫q dξ and its derivative, for the lumped part of the moments at a line end.
+    let at_line_end = line_ends.contains(&true);
     let mut q_mean = Vector3::<f64>::zeros();
     let mut d_q_mean = SMatrix::<f64, 3, 12>::zeros();
     for &(a, b) in &intervals {
@@ -438,8 +439,10 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
             // ∂δ/∂q = −nᵀB.
             let bt_n: SVector<f64, 12> = bm.transpose() * cl.normal;
             let (btq, d_btq) = shape.b_transpose_times(&h, &q);
-            q_mean += w * q;
-            d_q_mean += (w * dq_dx) * bm;
+            if at_line_end {
+                q_mean += w * q;
+                d_q_mean += (w * dq_dx) * bm;
+            }
             load += w * btq;
             add_gauss_point_tangent(&mut out.d_force, w * l, &bm, &dq_dx, &cl, c, &bt_n, &d_btq);
             let d_pen: SVector<f64, 12> = -bt_n;
@@ -452,7 +455,9 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
     }
     out.force = l * load;
     out.d_force += load * dl.transpose();
-    remove_mean_moments(shape, &q_mean, &d_q_mean, line_ends, out);
+    if at_line_end {
+        remove_mean_moments(shape, &q_mean, &d_q_mean, line_ends, out);
+    }
     for k in 0..2 {
         out.nodal_normal_force_n[k] = l * nodal[k];
         out.d_nodal_normal_force[k] = l * d_nodal[k] + nodal[k] * dl;
@@ -485,9 +490,9 @@ fn add_gauss_point_tangent(
     }
     let g: SVector<f64, 12> = bt_n * (-c);
     for j in 0..12 {
-        for i in 0..12 {
-            d_force[(i, j)] += wl * (g[i] * bt_n[j] + d_btq[(i, j)]);
-        }
+        let col = (g * bt_n[j] + d_btq.column(j)) * wl;
+        let mut into = d_force.column_mut(j);
+        into += col;
     }
 }
 

@@ -10,8 +10,10 @@
 //! ([`CachedChordFluid::with_exact_current`]; an element with a node above the surface when cached evaluates the
 //! sea itself, so a line piercing the surface gets its exact wet length). An element that
 //! crosses a break point of the current profile is integrated in pieces split there
-//! ([`piecewise_element_load`]), as in the statics. Any other evaluation time (the start state)
-//! evaluates the sea directly.
+//! ([`piecewise_element_load`](crate::loads::hydro::piecewise::piecewise_element_load)), as
+//! in the statics. Any other evaluation time (the start state) evaluates the sea directly.
+//! Each element's load is written into one buffer and added to the step's equation entry
+//! by entry, its exact zeros skipped.
 //!
 //! **Into the step's equation** (residual f_int − f_ext): the force on the six translational
 //! DOFs of the element, −∂F/∂x into the tangent, −∂F/∂v (the drag linearisation) into the
@@ -44,8 +46,8 @@ use crate::fem::line_model::LineModel;
 use crate::input::Model;
 use crate::loads::hydro::chord_fluid::{CachedChordFluid, DirectFluid, NodeFluid};
 use crate::loads::hydro::{
-    piecewise_element_load, wet_buoyancy, ChordBuoyancy, ChordMotion, CurrentPoint, CurrentProfile,
-    ElementHydroLoad, LoadOptions, MorisonSection, SeaState,
+    piecewise_element_load_into, wet_buoyancy, ChordBuoyancy, ChordMotion, CurrentPoint,
+    CurrentProfile, ElementHydroLoad, LoadOptions, MorisonSection, SeaState,
 };
 use nalgebra::Vector3;
 
@@ -207,6 +209,20 @@ impl HydrodynamicLoad {
         config: &Configuration,
         velocity: &[f64],
     ) -> ElementHydroLoad {
+        let mut out = ElementHydroLoad::zero();
+        self.element_load_into(e, t_s, config, velocity, &mut out);
+        out
+    }
+
+    /// [`Self::element_load`] written into `out` (the per-element buffer of [`Self::apply`]).
+    fn element_load_into(
+        &self,
+        e: usize,
+        t_s: f64,
+        config: &Configuration,
+        velocity: &[f64],
+        out: &mut ElementHydroLoad,
+    ) {
         let [n1, n2] = self.nodes[e];
         let v = |n: usize| {
             let o = DOF_PER_NODE * n;
@@ -217,6 +233,7 @@ impl HydrodynamicLoad {
             velocity_m_per_s: [v(n1), v(n2)],
         };
         let section = &self.sections[e];
+        let breaks = &self.break_heights_m;
         if self.cache_time_s == Some(t_s) {
             let fluid = CachedChordFluid::with_exact_current(
                 &self.sea,
@@ -224,21 +241,10 @@ impl HydrodynamicLoad {
                 &self.cache[n1],
                 &self.cache[n2],
             );
-            piecewise_element_load(
-                section,
-                &chord,
-                &fluid,
-                &self.options,
-                &self.break_heights_m,
-            )
+            piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, out);
         } else {
-            piecewise_element_load(
-                section,
-                &chord,
-                &DirectFluid::new(&self.sea, t_s),
-                &self.options,
-                &self.break_heights_m,
-            )
+            let fluid = DirectFluid::new(&self.sea, t_s);
+            piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, out);
         }
     }
 
@@ -277,6 +283,7 @@ impl DynamicLoad for HydrodynamicLoad {
     }
 
     fn apply(&self, ctx: &LoadContext<'_>, out: &mut LoadOutput<'_>) {
+        let mut h = ElementHydroLoad::zero();
         for (e, nodes) in self.nodes.iter().enumerate() {
             if self.applies_buoyancy() {
                 let b = self.element_buoyancy(e, ctx.time_s, ctx.config);
@@ -292,7 +299,7 @@ impl DynamicLoad for HydrodynamicLoad {
                     }
                 }
             }
-            let h = self.element_load(e, ctx.time_s, ctx.config, ctx.velocity);
+            self.element_load_into(e, ctx.time_s, ctx.config, ctx.velocity, &mut h);
             if h.wet_length_m == 0.0 {
                 continue;
             }
