@@ -14,7 +14,7 @@
 //! elements meeting at n, + ∂F_n/∂t·∂t_n/∂x over the same nodes. All blocks couple a node only
 //! to itself and its neighbours, so a banded tangent keeps its bandwidth.
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::{Matrix3, SMatrix, Vector3};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -52,6 +52,24 @@ pub trait SeabedAssembly {
     fn add_force_derivative(&mut self, row_node: usize, col_node: usize, block: &Matrix3<f64>) {
         let t = NodeDofs::Translation;
         self.add_load_derivative((row_node, t), (col_node, t), block);
+    }
+    /// Add ∂(external load on the 12 DOFs [x₁, θ₁, x₂, θ₂] of the element `nodes`)/∂(the
+    /// same DOFs) at once (an element on its Hermite shape). Default: its sixteen 3×3 blocks
+    /// through [`Self::add_load_derivative`]; an assembly with a block-banded matrix can take
+    /// it whole (each entry is added once, so the order does not matter).
+    fn add_element_load_derivative(&mut self, nodes: [usize; 2], d_load: &SMatrix<f64, 12, 12>) {
+        for (a, &n) in nodes.iter().enumerate() {
+            for (b, &m) in nodes.iter().enumerate() {
+                for (i, ri) in DOFS.iter().enumerate() {
+                    for (j, cj) in DOFS.iter().enumerate() {
+                        let block = d_load
+                            .fixed_view::<3, 3>(6 * a + 3 * i, 6 * b + 3 * j)
+                            .into_owned();
+                        self.add_load_derivative((n, *ri), (m, *cj), &block);
+                    }
+                }
+            }
+        }
     }
     /// The friction anchor of `node` at the last converged increment.
     fn committed_anchor(&self, node: usize) -> FrictionAnchor;
@@ -455,19 +473,17 @@ fn add_contact_load<A: SeabedAssembly>(c: &ElementContact, el: &ContactElement, 
                 out.add_load(n, *dofs, &load);
             }
         }
+    }
+    if el.tangents.is_some() {
+        out.add_element_load_derivative(pair, &c.d_force);
+        return;
+    }
+    // The chord: forces on the translations only.
+    let t = NodeDofs::Translation;
+    for (a, &n) in pair.iter().enumerate() {
         for (b, &m) in pair.iter().enumerate() {
-            for (i, ri) in DOFS.iter().enumerate() {
-                for (j, cj) in DOFS.iter().enumerate() {
-                    if el.tangents.is_none() && (i > 0 || j > 0) {
-                        continue;
-                    }
-                    let block = c
-                        .d_force
-                        .fixed_view::<3, 3>(6 * a + 3 * i, 6 * b + 3 * j)
-                        .into_owned();
-                    out.add_load_derivative((n, *ri), (m, *cj), &block);
-                }
-            }
+            let block = c.d_force.fixed_view::<3, 3>(6 * a, 6 * b).into_owned();
+            out.add_load_derivative((n, t), (m, t), &block);
         }
     }
 }
