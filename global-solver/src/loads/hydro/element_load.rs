@@ -416,6 +416,19 @@ fn add_position_derivative_whole_chord(
     // their terms are exact zeros and are left out (the same numbers).
     let velocity_gradient = fl.velocity_gradient != Matrix3::zeros();
     let acceleration_gradient = fl.acceleration_gradient != Matrix3::zeros();
+    if !velocity_gradient && !acceleration_gradient {
+        // Then node 1's block is exactly minus node 2's (σ₁ = −σ₂ = −1 only flips the signs
+        // of dw and df), so each is formed once: the same numbers with half the operations.
+        let dw = w * (c.span * c.t);
+        for (a, &n_a) in n.iter().enumerate() {
+            let blk_val = n_a * f * dw.transpose() + wg * n_a * d_t;
+            let mut blk = out.fixed_view_mut::<3, 3>(3 * a, 3);
+            blk += blk_val;
+            let mut blk = out.fixed_view_mut::<3, 3>(3 * a, 0);
+            blk -= blk_val;
+        }
+        return;
+    }
     for b in 0..2 {
         let dw = w * (c.span * SIGMA[b] * c.t);
         let mut df = SIGMA[b] * d_t;

@@ -155,12 +155,15 @@ impl HermiteShape {
     }
 
     /// Bᵀq at ξ (the generalised nodal load of a unit-length load q at ξ, without the factor
-    /// L) and its derivative with q held fixed (the change of B with the shape).
+    /// L) and, into `d`, its derivative with q held fixed (the change of B with the shape).
+    /// `d` is the caller's buffer, zero on its first use for this shape: the same blocks are
+    /// overwritten at every ξ and the others stay zero.
     fn b_transpose_times(
         &self,
         h: &[f64; 4],
         q: &Vector3<f64>,
-    ) -> (SVector<f64, 12>, SMatrix<f64, 12, 12>) {
+        d: &mut SMatrix<f64, 12, 12>,
+    ) -> SVector<f64, 12> {
         let (l, e) = (self.length_m, self.chord);
         let s = h[2] * self.t[0] + h[3] * self.t[1];
         let sq = s.dot(q);
@@ -170,7 +173,6 @@ impl HermiteShape {
         f.fixed_rows_mut::<3>(3).copy_from(&(l * h[2] * tq[0]));
         f.fixed_rows_mut::<3>(6).copy_from(&(h[1] * q + e * sq));
         f.fixed_rows_mut::<3>(9).copy_from(&(l * h[3] * tq[1]));
-        let mut d = SMatrix::<f64, 12, 12>::zeros();
         if l > 0.0 {
             // ∂e/∂x₂ = −∂e/∂x₁ = (I − eeᵀ)/L.
             let p = (Matrix3::identity() - e * e.transpose()) * (sq / l);
@@ -198,7 +200,7 @@ impl HermiteShape {
             d.fixed_view_mut::<3, 3>(row, col + 3)
                 .copy_from(&(l * ha * qx * skew(&self.t[a])));
         }
-        (f, d)
+        f
     }
 }
 
@@ -419,6 +421,8 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
     let at_line_end = line_ends.contains(&true);
     let mut q_mean = Vector3::<f64>::zeros();
     let mut d_q_mean = SMatrix::<f64, 3, 12>::zeros();
+    // ∂(Bᵀq)/∂(shape) at the current Gauss point (see [`HermiteShape::b_transpose_times`]).
+    let mut d_btq = SMatrix::<f64, 12, 12>::zeros();
     for &(a, b) in &intervals {
         let half = 0.5 * (b - a);
         for &(z, w0) in &GAUSS4 {
@@ -438,7 +442,7 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
                 c * (pen * cl.d_normal_d_x - cl.normal * cl.normal.transpose());
             // ∂δ/∂q = −nᵀB.
             let bt_n: SVector<f64, 12> = bm.transpose() * cl.normal;
-            let (btq, d_btq) = shape.b_transpose_times(&h, &q);
+            let btq = shape.b_transpose_times(&h, &q, &mut d_btq);
             if at_line_end {
                 q_mean += w * q;
                 d_q_mean += (w * dq_dx) * bm;
