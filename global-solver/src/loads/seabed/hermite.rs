@@ -528,3 +528,54 @@ fn add_contact_end_motion<S: SeabedSurface + ?Sized>(
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::loads::seabed::surface::Seabed;
+
+    /// The bounding test of the line assembly never settles an element that the full contact
+    /// finds touching, and its reactions are exactly the full contact's: 2.5 m elements above
+    /// an inclined plane at clearances around their reach, bent towards the seabed by up to
+    /// 80° at both ends (the largest bow the bound allows for).
+    #[test]
+    fn certainly_clear_agrees_with_the_full_contact() {
+        let seabed = Seabed::plane(0.0, 0.0, 100.0, 30.0, 5.0);
+        let (diameter, k, offset, length) = (0.3, 1e5, 0.15, 2.5);
+        let n = seabed.normal_at(0.0, 0.0);
+        let along = Vector3::new(30f64.to_radians().cos(), 30f64.to_radians().sin(), 0.0);
+        let e = (along - along.dot(&n) * n).normalize();
+        let (mut settled, mut touching_near_bound) = (0, 0);
+        for i in 0..80 {
+            let gap = offset - 0.2 + 0.05 * f64::from(i);
+            for bend_deg in [0.0, 20.0, 45.0, 80.0] {
+                let b = f64::to_radians(bend_deg);
+                let x1 = Vector3::new(0.0, 0.0, -100.0) + gap * n;
+                let x2 = x1 + length * e + 0.1 * n;
+                let t1 = b.cos() * e - b.sin() * n;
+                let t2 = b.cos() * e + b.sin() * n;
+                let full = element_hermite_contact(
+                    &seabed,
+                    &HermiteShape::new(x1, x2, t1, t2),
+                    diameter,
+                    k,
+                    offset,
+                    [false; 2],
+                );
+                match certainly_clear(&seabed, [&x1, &x2], k * diameter, offset) {
+                    Some(reaction) => {
+                        settled += 1;
+                        assert!(!full.touching, "settled but touching at gap {gap}");
+                        assert_eq!(reaction, full.reaction_n_per_m);
+                        assert_eq!(full.force, SVector::<f64, 12>::zeros());
+                    }
+                    None => touching_near_bound += usize::from(full.touching),
+                }
+            }
+        }
+        assert!(
+            settled > 100 && touching_near_bound > 10,
+            "{settled} {touching_near_bound}"
+        );
+    }
+}
