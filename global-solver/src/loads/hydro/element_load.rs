@@ -255,15 +255,29 @@ pub fn element_load<F: ChordFluid + ?Sized>(
     options: &LoadOptions,
 ) -> ElementHydroLoad {
     let mut out = ElementHydroLoad::zero();
+    element_load_into(section, chord, fluid, options, &mut out);
+    out
+}
+
+/// [`element_load()`] written into `out` (every field set): the dynamics keeps one load
+/// buffer instead of moving a 117-number result per element.
+pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
+    section: &MorisonSection,
+    chord: &ChordMotion,
+    fluid: &F,
+    options: &LoadOptions,
+    out: &mut ElementHydroLoad,
+) {
+    *out = ElementHydroLoad::zero();
     let [x1, x2] = &chord.position_m;
     let [v1, v2] = &chord.velocity_m_per_s;
     let d = x2 - x1;
     let length = d.norm();
     if length <= 0.0 {
-        return out;
+        return;
     }
     let Some(wet) = wet_part(fluid, x1, x2) else {
-        return out;
+        return;
     };
     let t = d / length;
     let p = Matrix3::identity() - t * t.transpose();
@@ -327,7 +341,6 @@ pub fn element_load<F: ChordFluid + ?Sized>(
     if let Some(form) = options.added_mass {
         out.added_mass_kg = added_mass_matrix(section, length, &p, wet.xi, form);
     }
-    out
 }
 
 /// ∂d/∂x_b, and N_b'(ξ).
@@ -399,13 +412,32 @@ fn add_position_derivative_whole_chord(
     let (w, wg, n, fl, pl) = (g.w, g.wg, g.n, g.fluid, g.load);
     let f = pl.force_n_per_m;
     let d_t = pl.d_force_d_tangent * c.p / c.length;
+    // A uniform fluid (still water, a uniform current, the cached waves) has no gradients:
+    // their terms are exact zeros and are left out (the same numbers).
+    let velocity_gradient = fl.velocity_gradient != Matrix3::zeros();
+    let acceleration_gradient = fl.acceleration_gradient != Matrix3::zeros();
+    if !velocity_gradient && !acceleration_gradient {
+        // Then node 1's block is exactly minus node 2's (σ₁ = −σ₂ = −1 only flips the signs
+        // of dw and df), so each is formed once: the same numbers with half the operations.
+        let dw = w * (c.span * c.t);
+        for (a, &n_a) in n.iter().enumerate() {
+            let blk_val = n_a * f * dw.transpose() + wg * n_a * d_t;
+            let mut blk = out.fixed_view_mut::<3, 3>(3 * a, 3);
+            blk += blk_val;
+            let mut blk = out.fixed_view_mut::<3, 3>(3 * a, 0);
+            blk -= blk_val;
+        }
+        return;
+    }
     for b in 0..2 {
         let dw = w * (c.span * SIGMA[b] * c.t);
-        let du = fl.velocity_gradient * n[b];
-        let da = fl.acceleration_gradient * n[b];
-        let df = SIGMA[b] * d_t
-            + pl.d_force_d_relative_velocity * du
-            + pl.d_force_d_fluid_acceleration * da;
+        let mut df = SIGMA[b] * d_t;
+        if velocity_gradient {
+            df += pl.d_force_d_relative_velocity * (fl.velocity_gradient * n[b]);
+        }
+        if acceleration_gradient {
+            df += pl.d_force_d_fluid_acceleration * (fl.acceleration_gradient * n[b]);
+        }
         for (a, &n_a) in n.iter().enumerate() {
             let blk_val = n_a * f * dw.transpose() + wg * n_a * df;
             let mut blk = out.fixed_view_mut::<3, 3>(3 * a, 3 * b);
