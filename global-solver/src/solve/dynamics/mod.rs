@@ -18,6 +18,7 @@
 //!   energy and natural frequencies, for checks; [`stored_energy`] and [`work_by_kind`]: the
 //!   stored energies and the forces by kind of the energy bookkeeping.
 
+pub(crate) mod chord_projection;
 pub(crate) mod consistent_mass;
 pub(crate) mod damping;
 pub(crate) mod energy;

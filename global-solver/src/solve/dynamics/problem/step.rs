@@ -6,6 +6,7 @@ use super::{DynamicProblem, StepState};
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::rotation::{exp_map, inverse_tangent, log_map};
+use crate::solve::dynamics::chord_projection;
 use crate::solve::linear::{LineMatrix, SingularMatrix};
 use crate::solve::statics::newton::NewtonScratch;
 use crate::solve::statics::NewtonSystem;
@@ -13,8 +14,9 @@ use nalgebra::{Matrix3, Vector3};
 
 impl DynamicProblem<'_> {
     /// Prepare the step from `start` over `dt`: the mass at the start configuration, the
-    /// constant part p_n, and the predicted configuration (constant-acceleration
-    /// extrapolation at free DOFs, the prescribed positions at moving ends) into `config`.
+    /// constant part p_n, and the predicted configuration (the [`super::Predictor`]'s
+    /// extrapolation at free DOFs, the prescribed positions at moving ends, then the chord
+    /// lengths corrected, [`Self::correct_chord_lengths`]) into `config`.
     pub(crate) fn begin_step(&mut self, start: &StepState, dt: f64, config: &mut Configuration) {
         let c = self.coefficients;
         let n = self.ndof();
@@ -85,6 +87,7 @@ impl DynamicProblem<'_> {
                 config.rotations[node] = exp_map(&w) * start.config.rotations[node];
             }
         }
+        self.correct_chord_lengths(start, config, t1);
         match &mut self.step.start {
             Some(s) => s.clone_from(start),
             None => self.step.start = Some(start.clone()),
@@ -92,6 +95,71 @@ impl DynamicProblem<'_> {
         for l in &mut self.loads {
             l.begin_step(t1, config);
         }
+    }
+
+    /// Move the predicted free nodes of `config` back to the chord lengths of the start of
+    /// the step, each chord stretching elastically ([`chord_projection`]). A node moves
+    /// against the Newton tangent's mass term `c_m·m` plus the bending stiffness
+    /// `Σ 12·EI/l³` of its elements (initial EI of the law; a node of a stiffened element
+    /// does not move): where bending, not inertia, holds a node over a step (the stick-stiff
+    /// hysteretic pipe, a bend stiffener's short elements) the correction would only trade
+    /// axial force for bending moment. A node with a held or prescribed translation stays;
+    /// the rotations keep their prediction.
+    fn correct_chord_lengths(&self, start: &StepState, config: &mut Configuration, t1: f64) {
+        let c = self.coefficients;
+        let c_m = c.mass_factor(self.step.dt) / c.stiffness_factor();
+        let line = self.statics.line;
+        let mut stiffness = vec![0.0; line.node_count()];
+        for (el, me) in line.elements.iter().zip(&line.mesh.elements) {
+            let l = el.local.length_m;
+            let k = if el.local.stiffener.is_some() {
+                f64::INFINITY
+            } else {
+                12.0 * el.local.law.initial_stiffness_nm2() / (l * l * l)
+            };
+            for n in me.nodes {
+                stiffness[n] += k;
+            }
+        }
+        let inverse_mass: Vec<f64> = stiffness
+            .iter()
+            .enumerate()
+            .map(|(node, &k)| {
+                let o = DOF_PER_NODE * node;
+                let m = c_m * self.mass[node].translational.trace() / 3.0 + k;
+                let free = self.end_motion(node, t1).is_none()
+                    && (0..3).all(|k| !self.statics.constrained[o + k]);
+                if free && m > 0.0 && m.is_finite() {
+                    1.0 / m
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let elements: Vec<[usize; 2]> = line.mesh.elements.iter().map(|e| e.nodes).collect();
+        let target_m: Vec<f64> = elements
+            .iter()
+            .map(|&[a, b]| (start.config.positions[b] - start.config.positions[a]).norm())
+            .collect();
+        let compliance_m_per_n: Vec<f64> = line
+            .elements
+            .iter()
+            .zip(&target_m)
+            .map(|(el, l)| {
+                if el.local.ea_n > 0.0 {
+                    l / el.local.ea_n
+                } else {
+                    f64::INFINITY
+                }
+            })
+            .collect();
+        let chords = chord_projection::Chords {
+            elements: &elements,
+            target_m: &target_m,
+            compliance_m_per_n: &compliance_m_per_n,
+            inverse_mass: &inverse_mass,
+        };
+        chord_projection::project(&mut config.positions, &chords);
     }
 
     /// The converged end-of-step state (call after Newton converged at `config`; commits

@@ -1,0 +1,204 @@
+//! The chord-length correction of a time step's predictor.
+//!
+//! The polynomial predictor (Δq = Δt·v + ½Δt²·a per DOF) extrapolates every node along a
+//! straight path, so a chord turning at ω over the step comes out stretched by about
+//! l·(ωΔt)³/6 (the Taylor remainder of the rotation); with EA = 5e8 N and l = 2.5 m a turn
+//! of 0.2 rad per step (the whipping touchdown zone of `bench/touchdown_500m.py`) is 4 mm
+//! and 1e6 N of spurious axial force, which the Newton iterations then resolve through the
+//! near-inextensible line's transverse motion, oscillating for 6–14 iterations.
+//!
+//! The correction moves the nodes to the chord lengths of the start of the step, each node
+//! against a stiffness k_i (the caller's: the Newton tangent's mass term `c_m·m` plus the
+//! bending stiffness of the node's elements) and each chord free to stretch elastically:
+//! it minimises
+//!
+//! ```text
+//! ½·Σ_i k_i·|δx_i|² + ½·Σ_e (EA/l)_e·(g_e(x + δx))²,   g_e(x) = |x_b − x_a| − l_e,
+//! ```
+//!
+//! by Gauss–Newton on the exact chord lengths (the constraint Jacobian G has one row per
+//! element, û_e at node b and −û_e at node a): `(G·W·Gᵀ + K⁻¹)·λ = g`, `δx = −W·Gᵀ·λ`,
+//! W = diag(1/k_i), a tridiagonal system along the line (Thomas algorithm). The compliance
+//! K⁻¹ = l/EA keeps a taut straight part stretching (its uniform mode moves no node) instead
+//! of sagging it. This is the nonlinear form of the mass-and-axial part of Newton's first
+//! correction (cf. the chord-length constraint projection of SHAKE/RATTLE, Andersen 1983,
+//! J. Comput. Phys. 52:24–34, here with elastic chords). It only changes where Newton
+//! starts: the converged step is the same equilibrium.
+
+use nalgebra::Vector3;
+
+/// Gauss–Newton iterations of the correction (each one tridiagonal solve).
+const ITERATIONS: usize = 3;
+
+/// The chain and its weights for [`project`].
+pub(crate) struct Chords<'x> {
+    /// Node pairs [a, b] of the elements, in order along the line.
+    pub elements: &'x [[usize; 2]],
+    /// Target length of every chord, m (the start of the step's).
+    pub target_m: &'x [f64],
+    /// Axial compliance l/EA of every chord, m/N (infinite for a chord with no EA).
+    pub compliance_m_per_n: &'x [f64],
+    /// Inverse 1/k_i of the stiffness each node moves against, m/N (0 at a node whose
+    /// position is held or prescribed).
+    pub inverse_mass: &'x [f64],
+}
+
+/// Move `positions` towards the chord lengths of `chords` (see the module documentation).
+pub(crate) fn project(positions: &mut [Vector3<f64>], chords: &Chords<'_>) {
+    let n = chords.elements.len();
+    let predicted = positions.to_vec();
+    let mut unit = vec![Vector3::zeros(); n];
+    let mut diag = vec![0.0; n];
+    let mut upper = vec![0.0; n];
+    let mut rhs = vec![0.0; n];
+    for _ in 0..ITERATIONS {
+        // Linearised at the current x = x_p + Δ: (G·W·Gᵀ + K⁻¹)·λ = g(x) − G·Δ, and the new
+        // x = x_p − W·Gᵀ·λ (the mass term stays anchored at the prediction x_p).
+        for (e, &[a, b]) in chords.elements.iter().enumerate() {
+            let d = positions[b] - positions[a];
+            let l = d.norm();
+            unit[e] = if l > 0.0 { d / l } else { Vector3::zeros() };
+            let moved = (positions[b] - predicted[b]) - (positions[a] - predicted[a]);
+            rhs[e] = l - chords.target_m[e] - unit[e].dot(&moved);
+            let (wa, wb) = (chords.inverse_mass[a], chords.inverse_mass[b]);
+            diag[e] = wa + wb + chords.compliance_m_per_n[e].min(1e150);
+        }
+        for e in 0..n.saturating_sub(1) {
+            let ([a0, b0], [a1, _]) = (chords.elements[e], chords.elements[e + 1]);
+            upper[e] = if b0 == a1 && a0 != a1 {
+                -chords.inverse_mass[b0] * unit[e].dot(&unit[e + 1])
+            } else {
+                0.0
+            };
+        }
+        solve_tridiagonal(&diag, &mut upper, &mut rhs);
+        positions.copy_from_slice(&predicted);
+        for (e, &[a, b]) in chords.elements.iter().enumerate() {
+            let f = unit[e] * rhs[e];
+            positions[a] += f * chords.inverse_mass[a];
+            positions[b] -= f * chords.inverse_mass[b];
+        }
+    }
+}
+
+/// Solve the symmetric tridiagonal system (diagonal `diag`, off-diagonal `upper[i]` at
+/// (i, i+1) and (i+1, i)) in place: `rhs` becomes the solution, `upper` is overwritten
+/// (Thomas algorithm, stable for the positive definite G·W·Gᵀ + K⁻¹).
+fn solve_tridiagonal(diag: &[f64], upper: &mut [f64], rhs: &mut [f64]) {
+    let n = diag.len();
+    if n == 0 {
+        return;
+    }
+    let mut pivot = diag[0];
+    rhs[0] /= pivot;
+    for i in 1..n {
+        let lower = upper[i - 1];
+        upper[i - 1] = lower / pivot;
+        pivot = diag[i] - lower * upper[i - 1];
+        rhs[i] = (rhs[i] - lower * rhs[i - 1]) / pivot;
+    }
+    for i in (0..n - 1).rev() {
+        rhs[i] -= upper[i] * rhs[i + 1];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The tridiagonal solve against the product: A·x = b to round-off.
+    #[test]
+    fn tridiagonal_solve_inverts_the_matrix() {
+        let diag = [4.0, 5.0, 3.0, 6.0];
+        let off = [1.0, -2.0, 0.5];
+        let x = [1.0, -2.0, 3.0, 0.25];
+        let mut b = [0.0; 4];
+        for i in 0..4 {
+            b[i] = diag[i] * x[i];
+            if i > 0 {
+                b[i] += off[i - 1] * x[i - 1];
+            }
+            if i < 3 {
+                b[i] += off[i] * x[i + 1];
+            }
+        }
+        let mut upper = [off[0], off[1], off[2], 0.0];
+        solve_tridiagonal(&diag, &mut upper, &mut b);
+        for i in 0..4 {
+            assert!((b[i] - x[i]).abs() < 1e-14, "{i}: {} vs {}", b[i], x[i]);
+        }
+    }
+
+    /// Two unit chords between held ends 1.2 m apart, the middle node predicted 2 cm below
+    /// where both chords allow (0.6, −0.8): with rigid chords (no compliance) the correction
+    /// puts it there to round-off (Gauss–Newton on the exact lengths converges
+    /// quadratically), keeping the symmetry.
+    #[test]
+    fn rigid_chords_recover_their_lengths() {
+        let mut x = vec![
+            Vector3::new(0.0, 0.0, 0.0),
+            Vector3::new(0.6, 0.0, -0.82),
+            Vector3::new(1.2, 0.0, 0.0),
+        ];
+        let chords = Chords {
+            elements: &[[0, 1], [1, 2]],
+            target_m: &[1.0, 1.0],
+            compliance_m_per_n: &[0.0, 0.0],
+            inverse_mass: &[0.0, 1.0, 0.0],
+        };
+        project(&mut x, &chords);
+        for [a, b] in [[0, 1], [1, 2]] {
+            let l = (x[b] - x[a]).norm();
+            assert!((l - 1.0).abs() < 1e-12, "chord {a}-{b}: {l}");
+        }
+        let exact = Vector3::new(0.6, 0.0, -0.8);
+        assert!((x[1] - exact).norm() < 1e-12, "{:?}", x[1]);
+    }
+
+    /// A straight taut chain between held ends, stretched uniformly: the uniform mode moves
+    /// no node (every interior node gets equal and opposite pulls), so the chords keep their
+    /// stretch and the line does not sag — whatever the compliance.
+    #[test]
+    fn a_straight_stretched_chain_is_left_straight() {
+        let n = 10;
+        let mut x: Vec<Vector3<f64>> = (0..=n)
+            .map(|i| Vector3::new(1.001 * i as f64, 0.0, 0.0))
+            .collect();
+        let before = x.clone();
+        let elements: Vec<[usize; 2]> = (0..n).map(|e| [e, e + 1]).collect();
+        let mut inverse_mass = vec![1e-3; n + 1];
+        inverse_mass[0] = 0.0;
+        inverse_mass[n] = 0.0;
+        let chords = Chords {
+            elements: &elements,
+            target_m: &vec![1.0; n],
+            compliance_m_per_n: &vec![1e-9; n],
+            inverse_mass: &inverse_mass,
+        };
+        project(&mut x, &chords);
+        for (p, q) in x.iter().zip(&before) {
+            assert!((p - q).norm() < 1e-12, "{p:?} moved from {q:?}");
+        }
+    }
+
+    /// A free–held chord turning rigidly, predicted on its tangent (the straight-line
+    /// extrapolation of a rotation): with a compliant chord the correction shares the
+    /// stretch between the mass and the chord as the two springs in series do,
+    /// δ = g·w/(w + l/EA) to first order.
+    #[test]
+    fn a_compliant_chord_shares_the_stretch_with_the_mass() {
+        let g = 1e-3;
+        let mut x = vec![Vector3::zeros(), Vector3::new(1.0 + g, 0.0, 0.0)];
+        let (w, c) = (2e-6, 1e-6);
+        let chords = Chords {
+            elements: &[[0, 1]],
+            target_m: &[1.0],
+            compliance_m_per_n: &[c],
+            inverse_mass: &[0.0, w],
+        };
+        project(&mut x, &chords);
+        let moved = 1.0 + g - x[1].x;
+        let expected = g * w / (w + c);
+        assert!((moved - expected).abs() < 1e-12, "{moved} vs {expected}");
+    }
+}
