@@ -227,9 +227,13 @@ fn add_element(
                 let ga = dofs[a / 3] + a % 3;
                 out.residual[ga] -= c.force_n[a];
                 scales.force_n = scales.force_n.max(c.force_n[a].abs());
-                for b in 0..6 {
+            }
+            // −∂f/∂x on the translations, node block by node block.
+            let d = &c.d_force_d_position;
+            for (ra, &da) in dofs.iter().enumerate() {
+                for (cb, &db) in dofs.iter().enumerate() {
                     out.tangent
-                        .add(ga, dofs[b / 3] + b % 3, -c.d_force_d_position[(a, b)]);
+                        .add_block3(da, db, |i, j| -d[(3 * ra + i, 3 * cb + j)]);
                 }
             }
         }
@@ -387,11 +391,7 @@ impl SeabedAssembly for SeabedSink<'_> {
     ) {
         let r = DOF_PER_NODE * row.0 + dof_offset(row.1);
         let c = DOF_PER_NODE * col.0 + dof_offset(col.1);
-        for i in 0..3 {
-            for j in 0..3 {
-                self.tangent.add(r + i, c + j, -block[(i, j)]);
-            }
-        }
+        self.tangent.add_block3(r, c, |i, j| -block[(i, j)]);
     }
 
     fn committed_anchor(&self, node: usize) -> FrictionAnchor {

@@ -15,7 +15,12 @@
 //! ```
 //!
 //! each `S_p` by a hand-written 6×6 LU with partial pivoting on fixed-size arrays (nalgebra's
-//! fixed-size `LU` was measured 9 % slower over a whole run: BENCHMARKS.md). There is no pivoting
+//! fixed-size `LU` was measured 9 % slower over a whole run: BENCHMARKS.md), its column and
+//! row loops written over compile-time indices so that they unroll (issue 18: ≈ 35 % fewer
+//! instructions per block row than the same loops with run-time bounds; every entry is
+//! computed by the same operations in the same order, so the factors are bit-identical).
+//! Per block row: one 6×6 product `L_p·X_{p−1}` (216 multiply–adds), the 6×6 LU (≈ 70),
+//! and the two triangular solves for the six columns of `U_p` (≈ 216). There is no pivoting
 //! between blocks; when a block pivot falls below `1e-12` of its block's largest entry (an
 //! indefinite or nearly singular statics tangent, a held DOF's identity row next to zero
 //! blocks), the factorisation falls back to the band LU with partial pivoting
@@ -136,11 +141,41 @@ impl LineMatrix {
 
     /// Add the 12×12 matrix `k` of a two-node element on `nodes` (DOFs of `nodes[0]`
     /// first): four 6×6 block additions. Panics unless the nodes are neighbours (or equal).
+    ///
+    /// Each entry is added once, column by column over contiguous slices of six (both
+    /// matrices are column-major), so the loops vectorise; the sums are those of the
+    /// entry-by-entry addition, bit for bit.
     #[inline]
     pub fn add_element(&mut self, nodes: [usize; 2], k: &SMatrix<f64, 12, 12>) {
         let [a, b] = nodes;
+        let k = k.as_slice();
         for (p, q, r, c) in [(a, a, 0, 0), (a, b, 0, B), (b, a, B, 0), (b, b, B, B)] {
-            *self.block_mut(p, q) += k.fixed_view::<B, B>(r, c);
+            let m = self.block_mut(p, q).as_mut_slice();
+            for j in 0..B {
+                let src = &k[12 * (c + j) + r..12 * (c + j) + r + B];
+                let dst = &mut m[B * j..B * j + B];
+                for (d, s) in dst.iter_mut().zip(src) {
+                    *d += s;
+                }
+            }
+        }
+    }
+
+    /// `A[i₀ + r][j₀ + c] += value(r, c)` for the 3×3 block at DOFs `(i₀, j₀)`, both the
+    /// first DOF of a node's translations or rotations (`i₀ % 6`, `j₀ % 6` ∈ {0, 3}): one
+    /// block look-up instead of nine. Panics outside the blocks of the line.
+    #[inline]
+    pub fn add_block3(&mut self, i0: usize, j0: usize, value: impl Fn(usize, usize) -> f64) {
+        let (r0, c0) = (i0 % B, j0 % B);
+        assert!(
+            r0 <= 3 && c0 <= 3,
+            "3×3 block ({i0}, {j0}) across two nodes"
+        );
+        let m = self.block_mut(i0 / B, j0 / B);
+        for c in 0..3 {
+            for r in 0..3 {
+                m[(r0 + r, c0 + c)] += value(r, c);
+            }
         }
     }
 
@@ -217,44 +252,109 @@ struct Lu6 {
     perm: [usize; B],
 }
 
-#[allow(clippy::needless_range_loop)] // triangular solves read clearer with indices
-impl Lu6 {
-    /// Factorise `self.lu` in place; `Err(k)` when pivot k is below `1e-12 × max|S|` (or
-    /// not finite).
-    fn factorise(&mut self) -> Result<(), usize> {
-        let s = &mut self.lu;
-        let scale = s.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
-        let tiny = BLOCK_PIVOT_RELATIVE * scale;
-        self.perm = [0, 1, 2, 3, 4, 5];
-        for k in 0..B {
-            let mut p = k;
-            let mut best = s[k][k].abs();
-            for (i, row) in s.iter().enumerate().skip(k + 1) {
-                let v = row[k].abs();
-                if v > best {
-                    best = v;
-                    p = i;
-                }
-            }
-            if best.partial_cmp(&tiny) != Some(std::cmp::Ordering::Greater) || !best.is_finite() {
-                return Err(k);
-            }
-            if p != k {
-                s.swap(p, k);
-                self.perm.swap(p, k);
-            }
-            let pivot_row = s[k];
-            for row in s.iter_mut().skip(k + 1) {
-                let l = row[k] / pivot_row[k];
-                row[k] = l;
-                if l != 0.0 {
-                    for j in k + 1..B {
-                        row[j] -= l * pivot_row[j];
-                    }
-                }
+/// Calls `$f::<0>` … `$f::<5>` in order with the given arguments (the column or row index
+/// a compile-time constant, so that every inner loop has a fixed trip count and unrolls).
+macro_rules! for_each_index {
+    ($f:ident($($arg:expr),*)) => {
+        $f::<0>($($arg),*);
+        $f::<1>($($arg),*);
+        $f::<2>($($arg),*);
+        $f::<3>($($arg),*);
+        $f::<4>($($arg),*);
+        $f::<5>($($arg),*);
+    };
+}
+
+/// Column `K` of the elimination: the pivot search below the diagonal, the row swap and the
+/// update of the rows below; `ok` set false (and nothing more done) when the pivot is not
+/// above `tiny` or not finite.
+#[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
+#[inline(always)]
+fn eliminate<const K: usize>(s: &mut M6, perm: &mut [usize; B], tiny: f64, ok: &mut bool) {
+    if !*ok {
+        return;
+    }
+    let mut p = K;
+    let mut best = s[K][K].abs();
+    for i in K + 1..B {
+        let v = s[i][K].abs();
+        if v > best {
+            best = v;
+            p = i;
+        }
+    }
+    if !(best > tiny && best.is_finite()) {
+        *ok = false;
+        return;
+    }
+    if p != K {
+        s.swap(p, K);
+        perm.swap(p, K);
+    }
+    let pivot_row = s[K];
+    for row in s[K + 1..].iter_mut() {
+        let l = row[K] / pivot_row[K];
+        row[K] = l;
+        if l != 0.0 {
+            for j in K + 1..B {
+                row[j] -= l * pivot_row[j];
             }
         }
-        Ok(())
+    }
+}
+
+/// Row `I` of the forward substitution `L·Y = P·C` (unit lower triangle), all six columns.
+#[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
+#[inline(always)]
+fn forward_row<const I: usize>(lu: &M6, perm: &[usize; B], c: &M6, x: &mut M6) {
+    let mut row = c[perm[I]];
+    for j in 0..I {
+        let l = lu[I][j];
+        for k in 0..B {
+            row[k] -= l * x[j][k];
+        }
+    }
+    x[I] = row;
+}
+
+/// Row `5 − J` of the back substitution `U·X = Y`, all six columns.
+#[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
+#[inline(always)]
+fn backward_row<const J: usize>(lu: &M6, x: &mut M6) {
+    let i = B - 1 - J;
+    let mut row = x[i];
+    for j in i + 1..B {
+        let u = lu[i][j];
+        for k in 0..B {
+            row[k] -= u * x[j][k];
+        }
+    }
+    let d = 1.0 / lu[i][i];
+    for v in row.iter_mut() {
+        *v *= d;
+    }
+    x[i] = row;
+}
+
+#[allow(clippy::needless_range_loop)] // triangular solves read clearer with indices
+impl Lu6 {
+    /// Factorise `self.lu` in place; false when a pivot is below `1e-12 × max|S|` (or
+    /// not finite).
+    fn factorise(&mut self) -> bool {
+        let s = &mut self.lu;
+        // max |s_ij| (NaN ignored, as f64::max does).
+        let mut scale = 0.0f64;
+        for v in s.iter().flatten() {
+            let a = v.abs();
+            if a > scale {
+                scale = a;
+            }
+        }
+        let tiny = BLOCK_PIVOT_RELATIVE * scale;
+        self.perm = [0, 1, 2, 3, 4, 5];
+        let mut ok = true;
+        for_each_index!(eliminate(s, &mut self.perm, tiny, &mut ok));
+        ok
     }
 
     /// Solve S·x = b.
@@ -279,46 +379,28 @@ impl Lu6 {
     }
 
     /// Solve S·X = C for all six columns at once (C given by rows), X into `x`.
+    #[inline]
     fn solve_matrix(&self, c: &M6, x: &mut M6) {
-        for i in 0..B {
-            let mut row = c[self.perm[i]];
-            for j in 0..i {
-                let l = self.lu[i][j];
-                for k in 0..B {
-                    row[k] -= l * x[j][k];
-                }
-            }
-            x[i] = row;
-        }
-        for i in (0..B).rev() {
-            let mut row = x[i];
-            for j in i + 1..B {
-                let u = self.lu[i][j];
-                for k in 0..B {
-                    row[k] -= u * x[j][k];
-                }
-            }
-            let d = 1.0 / self.lu[i][i];
-            for v in row.iter_mut() {
-                *v *= d;
-            }
-            x[i] = row;
-        }
+        for_each_index!(forward_row(&self.lu, &self.perm, c, x));
+        for_each_index!(backward_row(&self.lu, x));
     }
 }
 
-/// `s −= l·x` (6×6).
+/// `s −= l·x` (6×6), row by row with the row held in registers (the products of a zero
+/// `l_ij` skipped, as always).
+#[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
 #[inline]
 fn sub_product(s: &mut M6, l: &M6, x: &M6) {
-    for i in 0..B {
-        for j in 0..B {
-            let lij = l[i][j];
+    for (si, li) in s.iter_mut().zip(l) {
+        let mut row = *si;
+        for (&lij, xj) in li.iter().zip(x) {
             if lij != 0.0 {
                 for k in 0..B {
-                    s[i][k] -= lij * x[j][k];
+                    row[k] -= lij * xj[k];
                 }
             }
         }
+        *si = row;
     }
 }
 
@@ -421,7 +503,7 @@ impl LineFactorisation {
                 self.lower[p - 1] = rows(&a.lower[p - 1]);
                 sub_product(&mut lu.lu, &self.lower[p - 1], &self.x[p - 1]);
             }
-            if lu.factorise().is_err() {
+            if !lu.factorise() {
                 return false;
             }
             if p + 1 < nb {

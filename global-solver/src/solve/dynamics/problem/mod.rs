@@ -31,6 +31,7 @@ use super::mass::{has_added_mass, lumped_mass_in_sea, ElementMass, NodalMass};
 use super::scheme::Coefficients;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+use crate::fem::rotation::inverse_tangent;
 use crate::solve::linear::{LineFactorisation, LineMatrix};
 use crate::solve::statics::newton::NewtonScratch;
 use crate::solve::statics::{NewtonSystem, StaticProblem};
@@ -73,6 +74,25 @@ impl Clone for StepState {
         self.acceleration.clone_from(&s.acceleration);
         self.static_residual.clone_from(&s.static_residual);
     }
+}
+
+/// `Mₑ·x` of a 12×12 element matrix (column-major) and a 12-vector, as a sum over the
+/// columns in order, `y = Σⱼ Mₑ[:, j]·xⱼ`: the summation order of nalgebra's fixed-size
+/// product (`gemv`), so the result is the same bit for bit, with the loops unrolled and
+/// vectorised.
+#[inline]
+fn element_product(me: &crate::fem::element::Matrix12, x: &[f64; 12]) -> [f64; 12] {
+    let m = me.as_slice();
+    let mut y = [0.0; 12];
+    for (yi, mi) in y.iter_mut().zip(&m[..12]) {
+        *yi = mi * x[0];
+    }
+    for (j, &xj) in x.iter().enumerate().skip(1) {
+        for (yi, mi) in y.iter_mut().zip(&m[12 * j..12 * j + 12]) {
+            *yi += mi * xj;
+        }
+    }
+    y
 }
 
 /// What a time-varying load sees.
@@ -225,6 +245,8 @@ struct Work {
     v1: Vec<f64>,
     a1: Vec<f64>,
     theta: Vec<Vector3<f64>>,
+    /// `T_s⁻¹(θ)` of every node at the last evaluation (consistent mass tangent).
+    inverse_tangents: Vec<nalgebra::Matrix3<f64>>,
     inertia: Vec<f64>,
     /// `f_int − f_ext` of the last evaluation.
     static_residual: Vec<f64>,
@@ -341,10 +363,10 @@ impl<'a> DynamicProblem<'a> {
             for (e, me) in self.element_mass_matrices.iter().enumerate() {
                 let [n1, n2] = self.statics.line.mesh.elements[e].nodes;
                 let (o1, o2) = (DOF_PER_NODE * n1, DOF_PER_NODE * n2);
-                let xe = crate::fem::element::Vector12::from_fn(|k, _| {
-                    x[if k < 6 { o1 + k } else { o2 + k - 6 }]
-                });
-                let y = me * xe;
+                let mut xe = [0.0; 12];
+                xe[..6].copy_from_slice(&x[o1..o1 + 6]);
+                xe[6..].copy_from_slice(&x[o2..o2 + 6]);
+                let y = element_product(me, &xe);
                 for k in 0..6 {
                     out[o1 + k] += y[k];
                     out[o2 + k] += y[6 + k];
@@ -359,6 +381,32 @@ impl<'a> DynamicProblem<'a> {
             for k in 3..6 {
                 out[o + k] = m.rotary * x[o + k];
             }
+        }
+    }
+
+    /// `f·M·D` of every element into the tangent, D = diag(I, T_s⁻¹(θ)) per node (∂θ/∂δw
+    /// of the rotational increments, [`inverse_tangent`] of the last evaluation's θ, once
+    /// per node): per element the 12×12 `f·Mₑ` with the three rotational columns of each
+    /// node times that node's `T_s⁻¹`, then added block by block.
+    pub(super) fn add_mass_tangent_consistent(&mut self, f: f64, out: &mut Assembly) {
+        let t = &mut self.work.inverse_tangents;
+        t.clear();
+        t.extend(self.work.theta.iter().map(inverse_tangent));
+        for (e, me) in self.element_mass_matrices.iter().enumerate() {
+            let nodes = self.statics.line.mesh.elements[e].nodes;
+            let mut k = me * f;
+            let ks = k.as_mut_slice();
+            for (b, &node) in nodes.iter().enumerate() {
+                let tn = &t[node];
+                let c0 = 12 * (6 * b + 3);
+                for r in 0..12 {
+                    let (k0, k1, k2) = (ks[c0 + r], ks[c0 + 12 + r], ks[c0 + 24 + r]);
+                    for c in 0..3 {
+                        ks[c0 + 12 * c + r] = k0 * tn[(0, c)] + k1 * tn[(1, c)] + k2 * tn[(2, c)];
+                    }
+                }
+            }
+            out.tangent.add_element(nodes, &k);
         }
     }
 

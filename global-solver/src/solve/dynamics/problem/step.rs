@@ -184,29 +184,6 @@ impl DynamicProblem<'_> {
             }
         }
     }
-
-    /// `f·M·D` into the tangent, D = diag(I, T_s⁻¹(θ)) per node (∂θ/∂δw of the rotational
-    /// increments).
-    pub(super) fn add_consistent_mass_tangent(&self, f: f64, out: &mut Assembly) {
-        for (e, me) in self.element_mass_matrices.iter().enumerate() {
-            let nodes = self.statics.line.mesh.elements[e].nodes;
-            let mut k = me * f;
-            for (b, &node) in nodes.iter().enumerate() {
-                let t = inverse_tangent(&self.work.theta[node]);
-                for r in 0..12 {
-                    let row = nalgebra::RowVector3::new(
-                        k[(r, 6 * b + 3)],
-                        k[(r, 6 * b + 4)],
-                        k[(r, 6 * b + 5)],
-                    ) * t;
-                    for c in 0..3 {
-                        k[(r, 6 * b + 3 + c)] = row[c];
-                    }
-                }
-            }
-            out.tangent.add_element(nodes, &k);
-        }
-    }
 }
 
 impl NewtonSystem for DynamicProblem<'_> {
@@ -249,7 +226,7 @@ impl NewtonSystem for DynamicProblem<'_> {
         // Mass (and mass-proportional damping) blocks of the tangent.
         let f = c_m + c_d * a0;
         if self.consistent_mass {
-            self.add_consistent_mass_tangent(f, out);
+            self.add_mass_tangent_consistent(f, out);
             return;
         }
         for (node, m) in self.mass.iter().enumerate() {
