@@ -141,24 +141,27 @@ impl LineMatrix {
 
     /// Add the 12×12 matrix `k` of a two-node element on `nodes` (DOFs of `nodes[0]`
     /// first): four 6×6 block additions. Panics unless the nodes are neighbours (or equal).
-    ///
-    /// Each entry is added once, column by column over contiguous slices of six (both
-    /// matrices are column-major), so the loops vectorise; the sums are those of the
-    /// entry-by-entry addition, bit for bit.
     #[inline]
     pub fn add_element(&mut self, nodes: [usize; 2], k: &SMatrix<f64, 12, 12>) {
+        let columns = &k.data.0;
+        self.add_element_columns(nodes, |c| &columns[c]);
+    }
+
+    /// Add a 12×12 element matrix on `nodes` given by its columns: `column(c)` is column
+    /// `c` (12 entries, the DOFs of `nodes[0]` first). Four 6×6 block additions, each entry
+    /// added once; the six entries of a block column are contiguous (column-major blocks),
+    /// so the additions vectorise, and the element matrix need not be one 12×12 array.
+    #[inline]
+    pub fn add_element_columns<'k>(
+        &mut self,
+        nodes: [usize; 2],
+        column: impl Fn(usize) -> &'k [f64; 12],
+    ) {
         let [a, b] = nodes;
-        let k = k.as_slice();
-        for (p, q, r, c) in [(a, a, 0, 0), (a, b, 0, B), (b, a, B, 0), (b, b, B, B)] {
-            let m = self.block_mut(p, q).as_mut_slice();
-            for j in 0..B {
-                let src = &k[12 * (c + j) + r..12 * (c + j) + r + B];
-                let dst = &mut m[B * j..B * j + B];
-                for (d, s) in dst.iter_mut().zip(src) {
-                    *d += s;
-                }
-            }
-        }
+        add_block::<0, 0>(&mut self.block_mut(a, a).data.0, &column);
+        add_block::<0, B>(&mut self.block_mut(a, b).data.0, &column);
+        add_block::<B, 0>(&mut self.block_mut(b, a).data.0, &column);
+        add_block::<B, B>(&mut self.block_mut(b, b).data.0, &column);
     }
 
     /// `A[i₀ + r][j₀ + c] += value(r, c)` for the 3×3 block at DOFs `(i₀, j₀)`, both the
@@ -237,6 +240,23 @@ impl LineMatrix {
                     band.add_row_segment(B * p + r, B * q, &row);
                 }
             }
+        }
+    }
+}
+
+/// Block `(R, C)` (first row and column in the element matrix, compile-time constants so
+/// that the loops unroll without bounds checks) of a 12×12 element matrix given by its
+/// columns, added to the column-major 6×6 block `m` (`m[j][i]` = row i, column j).
+#[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
+#[inline(always)]
+fn add_block<'k, const R: usize, const C: usize>(
+    m: &mut [[f64; B]; B],
+    column: &impl Fn(usize) -> &'k [f64; 12],
+) {
+    for j in 0..B {
+        let col = column(C + j);
+        for i in 0..B {
+            m[j][i] += col[R + i];
         }
     }
 }

@@ -247,6 +247,10 @@ struct Work {
     theta: Vec<Vector3<f64>>,
     /// `T_s⁻¹(θ)` of every node at the last evaluation (consistent mass tangent).
     inverse_tangents: Vec<nalgebra::Matrix3<f64>>,
+    /// `f·Mₑ` of every element for the tangent's mass factor `scaled_mass_factor` (None:
+    /// to be rebuilt, the element masses changed).
+    scaled_mass: Vec<crate::fem::element::Matrix12>,
+    scaled_mass_factor: Option<f64>,
     inertia: Vec<f64>,
     /// `f_int − f_ext` of the last evaluation.
     static_residual: Vec<f64>,
@@ -346,6 +350,7 @@ impl<'a> DynamicProblem<'a> {
             let mut m = std::mem::take(&mut self.element_mass_matrices);
             consistent_mass_in_sea(line, &self.element_masses, config, &elevations, &mut m);
             self.element_mass_matrices = m;
+            self.work.scaled_mass_factor = None;
         }
     }
 
@@ -386,27 +391,43 @@ impl<'a> DynamicProblem<'a> {
 
     /// `f·M·D` of every element into the tangent, D = diag(I, T_s⁻¹(θ)) per node (∂θ/∂δw
     /// of the rotational increments, [`inverse_tangent`] of the last evaluation's θ, once
-    /// per node): per element the 12×12 `f·Mₑ` with the three rotational columns of each
-    /// node times that node's `T_s⁻¹`, then added block by block.
+    /// per node): the 12×12 `f·Mₑ` (kept over the step: the mass and `f` are constant in
+    /// it), its three rotational columns of each node times that node's `T_s⁻¹` in
+    /// nalgebra's order (row times matrix), added column by column into the line matrix.
+    #[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
     pub(super) fn add_mass_tangent_consistent(&mut self, f: f64, out: &mut Assembly) {
-        let t = &mut self.work.inverse_tangents;
+        let w = &mut self.work;
+        if w.scaled_mass_factor != Some(f) {
+            w.scaled_mass.clear();
+            w.scaled_mass
+                .extend(self.element_mass_matrices.iter().map(|me| me * f));
+            w.scaled_mass_factor = Some(f);
+        }
+        let t = &mut w.inverse_tangents;
         t.clear();
-        t.extend(self.work.theta.iter().map(inverse_tangent));
-        for (e, me) in self.element_mass_matrices.iter().enumerate() {
+        t.extend(w.theta.iter().map(inverse_tangent));
+        for (e, km) in w.scaled_mass.iter().enumerate() {
             let nodes = self.statics.line.mesh.elements[e].nodes;
-            let mut k = me * f;
-            let ks = k.as_mut_slice();
-            for (b, &node) in nodes.iter().enumerate() {
-                let tn = &t[node];
-                let c0 = 12 * (6 * b + 3);
-                for r in 0..12 {
-                    let (k0, k1, k2) = (ks[c0 + r], ks[c0 + 12 + r], ks[c0 + 24 + r]);
-                    for c in 0..3 {
-                        ks[c0 + 12 * c + r] = k0 * tn[(0, c)] + k1 * tn[(1, c)] + k2 * tn[(2, c)];
+            let k = &km.data.0;
+            let mut rotational = [[[0.0f64; 12]; 3]; 2];
+            for (b, rot) in rotational.iter_mut().enumerate() {
+                // T_s⁻¹ by columns: tn[j][m] = T[(m, j)].
+                let tn = &t[nodes[b]].data.0;
+                let (k0, k1, k2) = (&k[6 * b + 3], &k[6 * b + 4], &k[6 * b + 5]);
+                for (col, tj) in rot.iter_mut().zip(tn) {
+                    for r in 0..12 {
+                        col[r] = k0[r] * tj[0] + k1[r] * tj[1] + k2[r] * tj[2];
                     }
                 }
             }
-            out.tangent.add_element(nodes, &k);
+            out.tangent.add_element_columns(nodes, |c| {
+                let (b, j) = (c / 6, c % 6);
+                if j < 3 {
+                    &k[c]
+                } else {
+                    &rotational[b][j - 3]
+                }
+            });
         }
     }
 
