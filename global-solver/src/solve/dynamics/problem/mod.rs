@@ -395,6 +395,7 @@ impl<'a> DynamicProblem<'a> {
     /// it), its three rotational columns of each node times that node's `T_s⁻¹` in
     /// nalgebra's order (row times matrix), added column by column into the line matrix.
     #[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
+    #[inline(never)] // inlined into `evaluate`, its loops were not vectorised (+80 % instructions)
     pub(super) fn add_mass_tangent_consistent(&mut self, f: f64, out: &mut Assembly) {
         let w = &mut self.work;
         if w.scaled_mass_factor != Some(f) {
@@ -410,11 +411,13 @@ impl<'a> DynamicProblem<'a> {
             let nodes = self.statics.line.mesh.elements[e].nodes;
             let k = &km.data.0;
             let mut rotational = [[[0.0f64; 12]; 3]; 2];
-            for (b, rot) in rotational.iter_mut().enumerate() {
+            for b in 0..2 {
                 // T_s⁻¹ by columns: tn[j][m] = T[(m, j)].
                 let tn = &t[nodes[b]].data.0;
                 let (k0, k1, k2) = (&k[6 * b + 3], &k[6 * b + 4], &k[6 * b + 5]);
-                for (col, tj) in rot.iter_mut().zip(tn) {
+                for j in 0..3 {
+                    let tj = &tn[j];
+                    let col = &mut rotational[b][j];
                     for r in 0..12 {
                         col[r] = k0[r] * tj[0] + k1[r] * tj[1] + k2[r] * tj[2];
                     }
