@@ -692,6 +692,24 @@ mod tests {
         }
     }
 
+    /// The 3×3 block additions (chord loads, seabed, springs) equal the entry-by-entry
+    /// additions they replace, bit for bit, at every translation/rotation offset.
+    #[test]
+    fn a_three_by_three_block_adds_like_its_entries() {
+        let mut by_blocks = random_line_matrix(4, 13, 1.0);
+        let mut by_entries = by_blocks.clone();
+        let m = nalgebra::Matrix3::from_fn(|i, j| (3 * i + j) as f64 * 0.37 - 1.1);
+        for (i0, j0) in [(0, 0), (3, 6), (9, 3), (12, 15), (21, 21)] {
+            by_blocks.add_block3(i0, j0, |r, c| -m[(r, c)]);
+            for r in 0..3 {
+                for c in 0..3 {
+                    by_entries.add(i0 + r, j0 + c, -m[(r, c)]);
+                }
+            }
+        }
+        assert_eq!(by_blocks, by_entries);
+    }
+
     #[test]
     fn entries_outside_the_blocks_read_zero_and_rows_match_the_band() {
         let a = random_line_matrix(4, 11, 2.0);

@@ -95,6 +95,32 @@ fn element_product(me: &crate::fem::element::Matrix12, x: &[f64; 12]) -> [f64; 1
     y
 }
 
+/// The rotational columns of the element matrix `k` (12×12 by columns) times the inverse
+/// tangents `t` of its two nodes: for node b, columns `6b+3..6b+6` become
+/// `k[:, 6b+3..6b+6]·T_b`, each entry `(k₀·T₀ⱼ + k₁·T₁ⱼ) + k₂·T₂ⱼ` as nalgebra's row
+/// vector times matrix sums it (bit for bit).
+#[allow(clippy::needless_range_loop)] // index loops: vectorised (the iterator form was not)
+#[inline(always)]
+fn rotational_columns(
+    k: &[[f64; 12]; 12],
+    t: [&nalgebra::Matrix3<f64>; 2],
+) -> [[[f64; 12]; 3]; 2] {
+    let mut rotational = [[[0.0f64; 12]; 3]; 2];
+    for b in 0..2 {
+        // T by columns: tn[j][m] = T[(m, j)].
+        let tn = &t[b].data.0;
+        let (k0, k1, k2) = (&k[6 * b + 3], &k[6 * b + 4], &k[6 * b + 5]);
+        for j in 0..3 {
+            let tj = &tn[j];
+            let col = &mut rotational[b][j];
+            for r in 0..12 {
+                col[r] = k0[r] * tj[0] + k1[r] * tj[1] + k2[r] * tj[2];
+            }
+        }
+    }
+    rotational
+}
+
 /// What a time-varying load sees.
 #[derive(Debug, Clone, Copy)]
 pub struct LoadContext<'x> {
@@ -394,7 +420,6 @@ impl<'a> DynamicProblem<'a> {
     /// per node): the 12×12 `f·Mₑ` (kept over the step: the mass and `f` are constant in
     /// it), its three rotational columns of each node times that node's `T_s⁻¹` in
     /// nalgebra's order (row times matrix), added column by column into the line matrix.
-    #[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
     #[inline(never)] // inlined into `evaluate`, its loops were not vectorised (+80 % instructions)
     pub(super) fn add_mass_tangent_consistent(&mut self, f: f64, out: &mut Assembly) {
         let w = &mut self.work;
@@ -410,19 +435,7 @@ impl<'a> DynamicProblem<'a> {
         for (e, km) in w.scaled_mass.iter().enumerate() {
             let nodes = self.statics.line.mesh.elements[e].nodes;
             let k = &km.data.0;
-            let mut rotational = [[[0.0f64; 12]; 3]; 2];
-            for b in 0..2 {
-                // T_s⁻¹ by columns: tn[j][m] = T[(m, j)].
-                let tn = &t[nodes[b]].data.0;
-                let (k0, k1, k2) = (&k[6 * b + 3], &k[6 * b + 4], &k[6 * b + 5]);
-                for j in 0..3 {
-                    let tj = &tn[j];
-                    let col = &mut rotational[b][j];
-                    for r in 0..12 {
-                        col[r] = k0[r] * tj[0] + k1[r] * tj[1] + k2[r] * tj[2];
-                    }
-                }
-            }
+            let rotational = rotational_columns(k, [&t[nodes[0]], &t[nodes[1]]]);
             out.tangent.add_element_columns(nodes, |c| {
                 let (b, j) = (c / 6, c % 6);
                 if j < 3 {
@@ -475,7 +488,69 @@ impl<'a> DynamicProblem<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fem::element::{Matrix12, Vector12};
     use crate::solve::dynamics::scheme::Scheme;
+    use rand::{Rng, SeedableRng};
+
+    fn random_matrix12(rng: &mut impl Rng) -> Matrix12 {
+        Matrix12::from_fn(|_, _| rng.random_range(-1.0..1.0) * 10f64.powi(rng.random_range(-3..4)))
+    }
+
+    /// Issue 18: the unrolled element product sums as nalgebra's `Matrix12 * Vector12`
+    /// does (the outputs stay byte-identical): equal bit for bit on random matrices.
+    #[test]
+    #[allow(clippy::needless_range_loop)] // entries compared by index
+    fn element_product_is_nalgebras_product_bit_for_bit() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(18);
+        for _ in 0..200 {
+            let m = random_matrix12(&mut rng);
+            let x: [f64; 12] = std::array::from_fn(|_| rng.random_range(-5.0..5.0));
+            let reference = m * Vector12::from_column_slice(&x);
+            let y = element_product(&m, &x);
+            for k in 0..12 {
+                assert_eq!(y[k].to_bits(), reference[k].to_bits(), "entry {k}");
+            }
+        }
+    }
+
+    /// Issue 18: the rotational columns of the consistent mass tangent equal, bit for bit,
+    /// the row-vector-times-matrix form they replace (`RowVector3 · T_s⁻¹` per row).
+    #[test]
+    #[allow(clippy::needless_range_loop)] // entries compared by index
+    fn rotational_columns_match_the_row_times_matrix_form_bit_for_bit() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for _ in 0..100 {
+            let k = random_matrix12(&mut rng);
+            let t: [nalgebra::Matrix3<f64>; 2] = std::array::from_fn(|_| {
+                let theta = Vector3::from_fn(|_, _| rng.random_range(-2.0..2.0));
+                inverse_tangent(&theta)
+            });
+            let mut reference = k;
+            for (b, tb) in t.iter().enumerate() {
+                for r in 0..12 {
+                    let row = nalgebra::RowVector3::new(
+                        reference[(r, 6 * b + 3)],
+                        reference[(r, 6 * b + 4)],
+                        reference[(r, 6 * b + 5)],
+                    ) * tb;
+                    for c in 0..3 {
+                        reference[(r, 6 * b + 3 + c)] = row[c];
+                    }
+                }
+            }
+            let rotational = rotational_columns(&k.data.0, [&t[0], &t[1]]);
+            for b in 0..2 {
+                for j in 0..3 {
+                    for r in 0..12 {
+                        assert_eq!(
+                            rotational[b][j][r].to_bits(),
+                            reference[(r, 6 * b + 3 + j)].to_bits()
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     /// On the cubic motion q = t³ (v = 3t², a = 6t, jerk 6, the jerk from a_{n−1} at
     /// t_n − 0.1 s exact since a is linear), the extrapolated predictor reproduces the
