@@ -100,11 +100,8 @@ fn element_product(me: &crate::fem::element::Matrix12, x: &[f64; 12]) -> [f64; 1
 /// `k[:, 6b+3..6b+6]·T_b`, each entry `(k₀·T₀ⱼ + k₁·T₁ⱼ) + k₂·T₂ⱼ` as nalgebra's row
 /// vector times matrix sums it (bit for bit).
 #[allow(clippy::needless_range_loop)] // index loops: vectorised (the iterator form was not)
-#[inline(always)]
-fn rotational_columns(
-    k: &[[f64; 12]; 12],
-    t: [&nalgebra::Matrix3<f64>; 2],
-) -> [[[f64; 12]; 3]; 2] {
+#[inline(never)] // inlined, its loops were not vectorised in this crate's release profile
+fn rotational_columns(k: &[[f64; 12]; 12], t: [&nalgebra::Matrix3<f64>; 2]) -> [[[f64; 12]; 3]; 2] {
     let mut rotational = [[[0.0f64; 12]; 3]; 2];
     for b in 0..2 {
         // T by columns: tn[j][m] = T[(m, j)].
