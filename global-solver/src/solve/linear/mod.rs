@@ -9,6 +9,7 @@
 
 pub(crate) mod banded;
 pub(crate) mod line_matrix;
+mod lu6;
 
 pub use banded::{BandMatrix, SingularMatrix};
 pub use line_matrix::{LineFactorisation, LineMatrix};
