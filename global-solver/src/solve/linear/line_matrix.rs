@@ -14,21 +14,27 @@
 //! y_p = S_p⁻¹·(b_p − L_p·y_{p−1}),  x_N = y_N,  x_p = y_p − X_p·x_{p+1}
 //! ```
 //!
-//! each `S_p` by a hand-written 6×6 LU with partial pivoting on fixed-size arrays (nalgebra's
-//! fixed-size `LU` was measured 9 % slower over a whole run: BENCHMARKS.md). There is no pivoting
+//! each `S_p` by a hand-written 6×6 LU ([`super::lu6`]) with partial pivoting on fixed-size arrays (nalgebra's
+//! fixed-size `LU` was measured 9 % slower over a whole run: BENCHMARKS.md), its column and
+//! row loops written over compile-time indices so that they unroll (issue 18: ≈ 35 % fewer
+//! instructions per block row than the same loops with run-time bounds; every entry is
+//! computed by the same operations in the same order, so the factors are bit-identical).
+//! Per block row: one 6×6 product `L_p·X_{p−1}` (216 multiply–adds), the 6×6 LU (≈ 70),
+//! and the two triangular solves for the six columns of `U_p` (≈ 216). There is no pivoting
 //! between blocks; when a block pivot falls below `1e-12` of its block's largest entry (an
 //! indefinite or nearly singular statics tangent, a held DOF's identity row next to zero
 //! blocks), the factorisation falls back to the band LU with partial pivoting
 //! ([`super::banded::BandMatrix`], LAPACK `dgbtrf`), which also names the singular equation.
 
 use super::banded::{BandMatrix, SingularMatrix};
+use super::lu6::{sub_product, sub_vector, Lu6, M6, V6, ZERO};
 use nalgebra::{Matrix6, SMatrix, Vector6};
 
 /// DOFs per node (the block size).
 const B: usize = 6;
 
 /// Relative size of a block pivot below which the block LU hands over to the band LU.
-const BLOCK_PIVOT_RELATIVE: f64 = 1e-12;
+pub(super) const BLOCK_PIVOT_RELATIVE: f64 = 1e-12;
 
 /// A block-tridiagonal matrix with 6×6 blocks (see the module documentation).
 #[derive(Debug, Clone, PartialEq)]
@@ -138,9 +144,42 @@ impl LineMatrix {
     /// first): four 6×6 block additions. Panics unless the nodes are neighbours (or equal).
     #[inline]
     pub fn add_element(&mut self, nodes: [usize; 2], k: &SMatrix<f64, 12, 12>) {
+        let columns = &k.data.0;
+        self.add_element_columns(nodes, |c| &columns[c]);
+    }
+
+    /// Add a 12×12 element matrix on `nodes` given by its columns: `column(c)` is column
+    /// `c` (12 entries, the DOFs of `nodes[0]` first). Four 6×6 block additions, each entry
+    /// added once; the six entries of a block column are contiguous (column-major blocks),
+    /// so the additions vectorise, and the element matrix need not be one 12×12 array.
+    #[inline]
+    pub fn add_element_columns<'k>(
+        &mut self,
+        nodes: [usize; 2],
+        column: impl Fn(usize) -> &'k [f64; 12],
+    ) {
         let [a, b] = nodes;
-        for (p, q, r, c) in [(a, a, 0, 0), (a, b, 0, B), (b, a, B, 0), (b, b, B, B)] {
-            *self.block_mut(p, q) += k.fixed_view::<B, B>(r, c);
+        add_block::<0, 0>(&mut self.block_mut(a, a).data.0, &column);
+        add_block::<0, B>(&mut self.block_mut(a, b).data.0, &column);
+        add_block::<B, 0>(&mut self.block_mut(b, a).data.0, &column);
+        add_block::<B, B>(&mut self.block_mut(b, b).data.0, &column);
+    }
+
+    /// `A[i₀ + r][j₀ + c] += value(r, c)` for the 3×3 block at DOFs `(i₀, j₀)`, both the
+    /// first DOF of a node's translations or rotations (`i₀ % 6`, `j₀ % 6` ∈ {0, 3}): one
+    /// block look-up instead of nine. Panics outside the blocks of the line.
+    #[inline]
+    pub fn add_block3(&mut self, i0: usize, j0: usize, value: impl Fn(usize, usize) -> f64) {
+        let (r0, c0) = (i0 % B, j0 % B);
+        assert!(
+            r0 <= 3 && c0 <= 3,
+            "3×3 block ({i0}, {j0}) across two nodes"
+        );
+        let m = self.block_mut(i0 / B, j0 / B);
+        for c in 0..3 {
+            for r in 0..3 {
+                m[(r0 + r, c0 + c)] += value(r, c);
+            }
         }
     }
 
@@ -206,139 +245,19 @@ impl LineMatrix {
     }
 }
 
-type M6 = [[f64; B]; B];
-type V6 = [f64; B];
-const ZERO: M6 = [[0.0; B]; B];
-
-/// A 6×6 LU factorisation with partial pivoting (P·S = L·U, unit L stored below U).
-#[derive(Debug, Clone, Copy)]
-struct Lu6 {
-    lu: M6,
-    perm: [usize; B],
-}
-
-#[allow(clippy::needless_range_loop)] // triangular solves read clearer with indices
-impl Lu6 {
-    /// Factorise `self.lu` in place; `Err(k)` when pivot k is below `1e-12 × max|S|` (or
-    /// not finite).
-    fn factorise(&mut self) -> Result<(), usize> {
-        let s = &mut self.lu;
-        let scale = s.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
-        let tiny = BLOCK_PIVOT_RELATIVE * scale;
-        self.perm = [0, 1, 2, 3, 4, 5];
-        for k in 0..B {
-            let mut p = k;
-            let mut best = s[k][k].abs();
-            for (i, row) in s.iter().enumerate().skip(k + 1) {
-                let v = row[k].abs();
-                if v > best {
-                    best = v;
-                    p = i;
-                }
-            }
-            if best.partial_cmp(&tiny) != Some(std::cmp::Ordering::Greater) || !best.is_finite() {
-                return Err(k);
-            }
-            if p != k {
-                s.swap(p, k);
-                self.perm.swap(p, k);
-            }
-            let pivot_row = s[k];
-            for row in s.iter_mut().skip(k + 1) {
-                let l = row[k] / pivot_row[k];
-                row[k] = l;
-                if l != 0.0 {
-                    for j in k + 1..B {
-                        row[j] -= l * pivot_row[j];
-                    }
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// Solve S·x = b.
-    #[inline]
-    fn solve(&self, b: &V6) -> V6 {
-        let mut x = [0.0; B];
+/// Block `(R, C)` (first row and column in the element matrix, compile-time constants so
+/// that the loops unroll without bounds checks) of a 12×12 element matrix given by its
+/// columns, added to the column-major 6×6 block `m` (`m[j][i]` = row i, column j).
+#[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
+#[inline(always)]
+fn add_block<'k, const R: usize, const C: usize>(
+    m: &mut [[f64; B]; B],
+    column: &impl Fn(usize) -> &'k [f64; 12],
+) {
+    for j in 0..B {
+        let col = column(C + j);
         for i in 0..B {
-            let mut s = b[self.perm[i]];
-            for j in 0..i {
-                s -= self.lu[i][j] * x[j];
-            }
-            x[i] = s;
-        }
-        for i in (0..B).rev() {
-            let mut s = x[i];
-            for j in i + 1..B {
-                s -= self.lu[i][j] * x[j];
-            }
-            x[i] = s / self.lu[i][i];
-        }
-        x
-    }
-
-    /// Solve S·X = C for all six columns at once (C given by rows), X into `x`.
-    fn solve_matrix(&self, c: &M6, x: &mut M6) {
-        for i in 0..B {
-            let mut row = c[self.perm[i]];
-            for j in 0..i {
-                let l = self.lu[i][j];
-                for k in 0..B {
-                    row[k] -= l * x[j][k];
-                }
-            }
-            x[i] = row;
-        }
-        for i in (0..B).rev() {
-            let mut row = x[i];
-            for j in i + 1..B {
-                let u = self.lu[i][j];
-                for k in 0..B {
-                    row[k] -= u * x[j][k];
-                }
-            }
-            let d = 1.0 / self.lu[i][i];
-            for v in row.iter_mut() {
-                *v *= d;
-            }
-            x[i] = row;
-        }
-    }
-}
-
-/// `s −= l·x` (6×6).
-#[inline]
-fn sub_product(s: &mut M6, l: &M6, x: &M6) {
-    for i in 0..B {
-        for j in 0..B {
-            let lij = l[i][j];
-            if lij != 0.0 {
-                for k in 0..B {
-                    s[i][k] -= lij * x[j][k];
-                }
-            }
-        }
-    }
-}
-
-/// `y −= l·v`.
-#[inline]
-fn sub_vector(y: &mut V6, l: &M6, v: &V6) {
-    for i in 0..B {
-        let mut s = 0.0;
-        for j in 0..B {
-            s += l[i][j] * v[j];
-        }
-        y[i] -= s;
-    }
-}
-
-impl Default for Lu6 {
-    fn default() -> Self {
-        Self {
-            lu: ZERO,
-            perm: [0, 1, 2, 3, 4, 5],
+            m[j][i] += col[R + i];
         }
     }
 }
@@ -421,7 +340,7 @@ impl LineFactorisation {
                 self.lower[p - 1] = rows(&a.lower[p - 1]);
                 sub_product(&mut lu.lu, &self.lower[p - 1], &self.x[p - 1]);
             }
-            if lu.factorise().is_err() {
+            if !lu.factorise() {
                 return false;
             }
             if p + 1 < nb {
@@ -588,6 +507,24 @@ mod tests {
             }
             assert_eq!(by_blocks, by_rows);
         }
+    }
+
+    /// The 3×3 block additions (chord loads, seabed, springs) equal the entry-by-entry
+    /// additions they replace, bit for bit, at every translation/rotation offset.
+    #[test]
+    fn a_three_by_three_block_adds_like_its_entries() {
+        let mut by_blocks = random_line_matrix(4, 13, 1.0);
+        let mut by_entries = by_blocks.clone();
+        let m = nalgebra::Matrix3::from_fn(|i, j| (3 * i + j) as f64 * 0.37 - 1.1);
+        for (i0, j0) in [(0, 0), (3, 6), (9, 3), (12, 15), (21, 21)] {
+            by_blocks.add_block3(i0, j0, |r, c| -m[(r, c)]);
+            for r in 0..3 {
+                for c in 0..3 {
+                    by_entries.add(i0 + r, j0 + c, -m[(r, c)]);
+                }
+            }
+        }
+        assert_eq!(by_blocks, by_entries);
     }
 
     #[test]

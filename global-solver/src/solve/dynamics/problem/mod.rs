@@ -31,6 +31,7 @@ use super::mass::{has_added_mass, lumped_mass_in_sea, ElementMass, NodalMass};
 use super::scheme::Coefficients;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+use crate::fem::rotation::inverse_tangent;
 use crate::solve::linear::{LineFactorisation, LineMatrix};
 use crate::solve::statics::newton::NewtonScratch;
 use crate::solve::statics::{NewtonSystem, StaticProblem};
@@ -73,6 +74,48 @@ impl Clone for StepState {
         self.acceleration.clone_from(&s.acceleration);
         self.static_residual.clone_from(&s.static_residual);
     }
+}
+
+/// `Mₑ·x` of a 12×12 element matrix (column-major) and a 12-vector, as a sum over the
+/// columns in order, `y = Σⱼ Mₑ[:, j]·xⱼ`: the summation order of nalgebra's fixed-size
+/// product (`gemv`), so the result is the same bit for bit, with the loops unrolled and
+/// vectorised.
+#[inline]
+fn element_product(me: &crate::fem::element::Matrix12, x: &[f64; 12]) -> [f64; 12] {
+    let m = me.as_slice();
+    let mut y = [0.0; 12];
+    for (yi, mi) in y.iter_mut().zip(&m[..12]) {
+        *yi = mi * x[0];
+    }
+    for (j, &xj) in x.iter().enumerate().skip(1) {
+        for (yi, mi) in y.iter_mut().zip(&m[12 * j..12 * j + 12]) {
+            *yi += mi * xj;
+        }
+    }
+    y
+}
+
+/// The rotational columns of the element matrix `k` (12×12 by columns) times the inverse
+/// tangents `t` of its two nodes: for node b, columns `6b+3..6b+6` become
+/// `k[:, 6b+3..6b+6]·T_b`, each entry `(k₀·T₀ⱼ + k₁·T₁ⱼ) + k₂·T₂ⱼ` as nalgebra's row
+/// vector times matrix sums it (bit for bit).
+#[allow(clippy::needless_range_loop)] // index loops: vectorised (the iterator form was not)
+#[inline(never)] // inlined, its loops were not vectorised in this crate's release profile
+fn rotational_columns(k: &[[f64; 12]; 12], t: [&nalgebra::Matrix3<f64>; 2]) -> [[[f64; 12]; 3]; 2] {
+    let mut rotational = [[[0.0f64; 12]; 3]; 2];
+    for b in 0..2 {
+        // T by columns: tn[j][m] = T[(m, j)].
+        let tn = &t[b].data.0;
+        let (k0, k1, k2) = (&k[6 * b + 3], &k[6 * b + 4], &k[6 * b + 5]);
+        for j in 0..3 {
+            let tj = &tn[j];
+            let col = &mut rotational[b][j];
+            for r in 0..12 {
+                col[r] = k0[r] * tj[0] + k1[r] * tj[1] + k2[r] * tj[2];
+            }
+        }
+    }
+    rotational
 }
 
 /// What a time-varying load sees.
@@ -225,6 +268,12 @@ struct Work {
     v1: Vec<f64>,
     a1: Vec<f64>,
     theta: Vec<Vector3<f64>>,
+    /// `T_s⁻¹(θ)` of every node at the last evaluation (consistent mass tangent).
+    inverse_tangents: Vec<nalgebra::Matrix3<f64>>,
+    /// `f·Mₑ` of every element for the tangent's mass factor `scaled_mass_factor` (None:
+    /// to be rebuilt, the element masses changed).
+    scaled_mass: Vec<crate::fem::element::Matrix12>,
+    scaled_mass_factor: Option<f64>,
     inertia: Vec<f64>,
     /// `f_int − f_ext` of the last evaluation.
     static_residual: Vec<f64>,
@@ -324,6 +373,7 @@ impl<'a> DynamicProblem<'a> {
             let mut m = std::mem::take(&mut self.element_mass_matrices);
             consistent_mass_in_sea(line, &self.element_masses, config, &elevations, &mut m);
             self.element_mass_matrices = m;
+            self.work.scaled_mass_factor = None;
         }
     }
 
@@ -341,10 +391,10 @@ impl<'a> DynamicProblem<'a> {
             for (e, me) in self.element_mass_matrices.iter().enumerate() {
                 let [n1, n2] = self.statics.line.mesh.elements[e].nodes;
                 let (o1, o2) = (DOF_PER_NODE * n1, DOF_PER_NODE * n2);
-                let xe = crate::fem::element::Vector12::from_fn(|k, _| {
-                    x[if k < 6 { o1 + k } else { o2 + k - 6 }]
-                });
-                let y = me * xe;
+                let mut xe = [0.0; 12];
+                xe[..6].copy_from_slice(&x[o1..o1 + 6]);
+                xe[6..].copy_from_slice(&x[o2..o2 + 6]);
+                let y = element_product(me, &xe);
                 for k in 0..6 {
                     out[o1 + k] += y[k];
                     out[o2 + k] += y[6 + k];
@@ -359,6 +409,38 @@ impl<'a> DynamicProblem<'a> {
             for k in 3..6 {
                 out[o + k] = m.rotary * x[o + k];
             }
+        }
+    }
+
+    /// `f·M·D` of every element into the tangent, D = diag(I, T_s⁻¹(θ)) per node (∂θ/∂δw
+    /// of the rotational increments, [`inverse_tangent`] of the last evaluation's θ, once
+    /// per node): the 12×12 `f·Mₑ` (kept over the step: the mass and `f` are constant in
+    /// it), its three rotational columns of each node times that node's `T_s⁻¹` in
+    /// nalgebra's order (row times matrix), added column by column into the line matrix.
+    #[inline(never)] // inlined into `evaluate`, its loops were not vectorised (+80 % instructions)
+    pub(super) fn add_mass_tangent_consistent(&mut self, f: f64, out: &mut Assembly) {
+        let w = &mut self.work;
+        if w.scaled_mass_factor != Some(f) {
+            w.scaled_mass.clear();
+            w.scaled_mass
+                .extend(self.element_mass_matrices.iter().map(|me| me * f));
+            w.scaled_mass_factor = Some(f);
+        }
+        let t = &mut w.inverse_tangents;
+        t.clear();
+        t.extend(w.theta.iter().map(inverse_tangent));
+        for (e, km) in w.scaled_mass.iter().enumerate() {
+            let nodes = self.statics.line.mesh.elements[e].nodes;
+            let k = &km.data.0;
+            let rotational = rotational_columns(k, [&t[nodes[0]], &t[nodes[1]]]);
+            out.tangent.add_element_columns(nodes, |c| {
+                let (b, j) = (c / 6, c % 6);
+                if j < 3 {
+                    &k[c]
+                } else {
+                    &rotational[b][j - 3]
+                }
+            });
         }
     }
 
@@ -403,7 +485,69 @@ impl<'a> DynamicProblem<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fem::element::{Matrix12, Vector12};
     use crate::solve::dynamics::scheme::Scheme;
+    use rand::{Rng, SeedableRng};
+
+    fn random_matrix12(rng: &mut impl Rng) -> Matrix12 {
+        Matrix12::from_fn(|_, _| rng.random_range(-1.0..1.0) * 10f64.powi(rng.random_range(-3..4)))
+    }
+
+    /// Issue 18: the unrolled element product sums as nalgebra's `Matrix12 * Vector12`
+    /// does (the outputs stay byte-identical): equal bit for bit on random matrices.
+    #[test]
+    #[allow(clippy::needless_range_loop)] // entries compared by index
+    fn element_product_is_nalgebras_product_bit_for_bit() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(18);
+        for _ in 0..200 {
+            let m = random_matrix12(&mut rng);
+            let x: [f64; 12] = std::array::from_fn(|_| rng.random_range(-5.0..5.0));
+            let reference = m * Vector12::from_column_slice(&x);
+            let y = element_product(&m, &x);
+            for k in 0..12 {
+                assert_eq!(y[k].to_bits(), reference[k].to_bits(), "entry {k}");
+            }
+        }
+    }
+
+    /// Issue 18: the rotational columns of the consistent mass tangent equal, bit for bit,
+    /// the row-vector-times-matrix form they replace (`RowVector3 · T_s⁻¹` per row).
+    #[test]
+    #[allow(clippy::needless_range_loop)] // entries compared by index
+    fn rotational_columns_match_the_row_times_matrix_form_bit_for_bit() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        for _ in 0..100 {
+            let k = random_matrix12(&mut rng);
+            let t: [nalgebra::Matrix3<f64>; 2] = std::array::from_fn(|_| {
+                let theta = Vector3::from_fn(|_, _| rng.random_range(-2.0..2.0));
+                inverse_tangent(&theta)
+            });
+            let mut reference = k;
+            for (b, tb) in t.iter().enumerate() {
+                for r in 0..12 {
+                    let row = nalgebra::RowVector3::new(
+                        reference[(r, 6 * b + 3)],
+                        reference[(r, 6 * b + 4)],
+                        reference[(r, 6 * b + 5)],
+                    ) * tb;
+                    for c in 0..3 {
+                        reference[(r, 6 * b + 3 + c)] = row[c];
+                    }
+                }
+            }
+            let rotational = rotational_columns(&k.data.0, [&t[0], &t[1]]);
+            for b in 0..2 {
+                for j in 0..3 {
+                    for r in 0..12 {
+                        assert_eq!(
+                            rotational[b][j][r].to_bits(),
+                            reference[(r, 6 * b + 3 + j)].to_bits()
+                        );
+                    }
+                }
+            }
+        }
+    }
 
     /// On the cubic motion q = t³ (v = 3t², a = 6t, jerk 6, the jerk from a_{n−1} at
     /// t_n − 0.1 s exact since a is linear), the extrapolated predictor reproduces the
