@@ -12,8 +12,8 @@
 //! crosses a break point of the current profile is integrated in pieces split there
 //! ([`piecewise_element_load`](crate::loads::hydro::piecewise::piecewise_element_load)), as
 //! in the statics. Any other evaluation time (the start state) evaluates the sea directly.
-//! Each element's load is written into one buffer and added to the step's equation entry
-//! by entry, its exact zeros skipped.
+//! Each element's load is written into one buffer and added to the step's equation 3×3
+//! block by 3×3 block.
 //!
 //! **Into the step's equation** (residual f_int − f_ext): the force on the six translational
 //! DOFs of the element, −∂F/∂x into the tangent, −∂F/∂v (the drag linearisation) into the
@@ -309,21 +309,27 @@ impl DynamicLoad for HydrodynamicLoad {
 }
 
 /// The force of `h` on the translations of the element's `nodes` and its derivatives, into
-/// `out`. The exact zeros of the derivatives are skipped (adding them changes no entry): a
-/// line moving in a plane has four in every 3×3 block, a dry-side or still element more.
+/// `out`: the derivatives 3×3 block by 3×3 block, first ∂F/∂x then ∂F/∂v (each entry gets
+/// its two terms in that order, as added entry by entry). The exact zeros of the
+/// derivatives change no entry: a line moving in a plane has four in every 3×3 block, a
+/// dry-side or still element more.
 fn add_element_load(out: &mut LoadOutput<'_>, nodes: [usize; 2], h: &ElementHydroLoad) {
-    let dofs: [usize; 6] = std::array::from_fn(|a| DOF_PER_NODE * nodes[a / 3] + a % 3);
-    for (a, &row) in dofs.iter().enumerate() {
-        out.add_force(row, h.force_n[a]);
-        for (b, &col) in dofs.iter().enumerate() {
-            let dx = h.d_force_d_x[(a, b)];
-            if dx != 0.0 {
-                out.add_d_force_d_position(row, col, dx);
-            }
-            let dv = h.d_force_d_v[(a, b)];
-            if dv != 0.0 {
-                out.add_d_force_d_velocity(row, col, dv);
-            }
+    let first = nodes.map(|n| DOF_PER_NODE * n);
+    for (a, f) in h.force_n.iter().enumerate() {
+        out.add_force(first[a / 3] + a % 3, *f);
+    }
+    for (ra, &i0) in first.iter().enumerate() {
+        for (cb, &j0) in first.iter().enumerate() {
+            out.add_d_force_d_position_block3(i0, j0, |r, c| {
+                h.d_force_d_x[(3 * ra + r, 3 * cb + c)]
+            });
+        }
+    }
+    for (ra, &i0) in first.iter().enumerate() {
+        for (cb, &j0) in first.iter().enumerate() {
+            out.add_d_force_d_velocity_block3(i0, j0, |r, c| {
+                h.d_force_d_v[(3 * ra + r, 3 * cb + c)]
+            });
         }
     }
 }

@@ -16,7 +16,7 @@
 
 use super::round_off::{residual_floor, FLOOR_FACTOR};
 use crate::fem::assembly::Assembly;
-use crate::fem::configuration::Configuration;
+use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::input::NewtonSettings;
 use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
 use serde::Serialize;
@@ -166,30 +166,30 @@ impl NewtonFailure {
     }
 }
 
-/// Largest free residual components (force, moment).
-fn residual_maxima(r: &[f64], constrained: &[bool]) -> (f64, f64) {
-    let (mut f, mut m) = (0.0f64, 0.0f64);
-    for (i, (&v, &c)) in r.iter().zip(constrained).enumerate() {
-        if !c {
+/// Largest residual components (force, moment) over the free DOFs (`[0]`, a non-finite
+/// component counting as infinite) and over the held DOFs (`[1]`, the support reactions),
+/// in one pass.
+fn residual_maxima(r: &[f64], constrained: &[bool]) -> [(f64, f64); 2] {
+    let mut out = [(0.0f64, 0.0f64); 2];
+    for (node, held) in r
+        .chunks(DOF_PER_NODE)
+        .zip(constrained.chunks(DOF_PER_NODE))
+    {
+        for (k, (&v, &c)) in node.iter().zip(held).enumerate() {
             let a = if v.is_finite() {
                 v.abs()
             } else {
                 f64::INFINITY
             };
-            if i % 6 < 3 {
-                f = f.max(a);
+            let slot = &mut out[usize::from(c)];
+            if k < 3 {
+                slot.0 = slot.0.max(a);
             } else {
-                m = m.max(a);
+                slot.1 = slot.1.max(a);
             }
         }
     }
-    (f, m)
-}
-
-/// Largest support reaction component (residual at a held DOF), force and moment.
-fn reaction_maxima(r: &[f64], constrained: &[bool]) -> (f64, f64) {
-    let free: Vec<bool> = constrained.iter().map(|c| !c).collect();
-    residual_maxima(r, &free)
+    out
 }
 
 /// The out-of-balance tolerances (force N, moment N·m) of the current assembly: with an
@@ -197,14 +197,14 @@ fn reaction_maxima(r: &[f64], constrained: &[bool]) -> (f64, f64) {
 /// the scale-aware default); by default `relative × F` with the load scale
 /// `F = max(applied loads, support reactions, largest element nodal force)` and
 /// `relative × max(F·l̄, largest element moment)` for moments (l̄ the mean element length:
-/// a force error f over an element does work like a moment error f·l̄).
+/// a force error f over an element does work like a moment error f·l̄). `reactions`: the
+/// largest support reaction components ([`residual_maxima`]).
 fn tolerances(
     s: &NewtonSettings,
     a: &Assembly,
-    constrained: &[bool],
+    (rf, rm): (f64, f64),
     load: LoadScale,
 ) -> (f64, f64) {
-    let (rf, rm) = reaction_maxima(&a.residual, constrained);
     let scale_f = load.force_n.max(rf).max(a.force_scale_n);
     let scale_m = (scale_f * load.length_m).max(rm).max(a.moment_scale_nm);
     let tf = match s.force_tolerance_n {
@@ -216,6 +216,28 @@ fn tolerances(
         None => s.relative_tolerance * scale_m,
     };
     (tf, tm)
+}
+
+/// What the iterations read of one assembly: the largest free out-of-balance (force N,
+/// moment N·m), its tolerances and the scaled residual norm, from one pass for the maxima
+/// and one for the norm.
+#[derive(Debug, Clone, Copy)]
+struct Measure {
+    residual: (f64, f64),
+    tolerance: (f64, f64),
+    merit: f64,
+}
+
+impl Measure {
+    fn of(a: &Assembly, constrained: &[bool], s: &NewtonSettings, load: LoadScale) -> Self {
+        let [free, held] = residual_maxima(&a.residual, constrained);
+        let tolerance = tolerances(s, a, held, load);
+        Measure {
+            residual: free,
+            tolerance,
+            merit: scaled_norm(&a.residual, constrained, tolerance),
+        }
+    }
 }
 
 /// Largest ratio over the free DOFs of the out-of-balance to its tolerance raised to the
@@ -242,14 +264,19 @@ fn ratio_to_floor(r: &[f64], floor: &[f64], constrained: &[bool]) -> f64 {
         })
 }
 
-/// A scaled residual norm for the line search.
-fn merit(a: &Assembly, constrained: &[bool], s: &NewtonSettings, load: LoadScale) -> f64 {
-    let (tf, tm) = tolerances(s, a, constrained, load);
+/// The scaled residual norm of the line search, `√Σ (r_i / tol_i)²` over the free DOFs, with
+/// the tolerances `(tf, tm)` of forces and moments (infinite when the sum overflows).
+fn scaled_norm(r: &[f64], constrained: &[bool], (tf, tm): (f64, f64)) -> f64 {
+    let t = [tf.max(1e-30), tm.max(1e-30)];
     let mut sum = 0.0;
-    for (i, (&v, &c)) in a.residual.iter().zip(constrained).enumerate() {
-        if !c {
-            let t = if i % 6 < 3 { tf } else { tm };
-            sum += (v / t.max(1e-30)).powi(2);
+    for (node, held) in r
+        .chunks(DOF_PER_NODE)
+        .zip(constrained.chunks(DOF_PER_NODE))
+    {
+        for (k, (&v, &c)) in node.iter().zip(held).enumerate() {
+            if !c {
+                sum += (v / t[usize::from(k >= 3)]).powi(2);
+            }
         }
     }
     if sum.is_finite() {
@@ -318,7 +345,14 @@ fn solve_with<S: NewtonSystem>(
     // Configuration at the start of the iteration (for the line search; overwritten before
     // it is read).
     let start = start.get_or_insert_with(|| config.clone());
-    let (mut fr, mut mr) = residual_maxima(&work.residual, constrained);
+    let scaled = Merit {
+        constrained,
+        settings,
+        load,
+    };
+    // The measure of `work` (carried over from the trial it was, not measured twice).
+    let mut measure = scaled.measure(work);
+    let (mut fr, mut mr) = measure.residual;
     let initial_fr = fr;
     // The merits of the last two full-step trials (a 2-cycle repeats the one before last).
     let mut trial_merits = [f64::NAN; 2];
@@ -334,24 +368,23 @@ fn solve_with<S: NewtonSystem>(
             return Err(NewtonFailure::NonFinite { iteration });
         }
         copy_configuration(start, config);
-        let scaled = Merit {
-            constrained,
-            settings,
-            load,
-        };
-        let m0 = scaled.of(work);
+        let m0 = measure.merit;
         config.apply(delta, 1.0);
         system.evaluate(config, trial_work);
-        let m1 = scaled.of(trial_work);
+        let mut trial_measure = scaled.measure(trial_work);
+        let m1 = trial_measure.merit;
         let cycling = two_cycle(iteration, m1, trial_merits[0]);
         trial_merits = [trial_merits[1], m1];
         let alpha = if settings.line_search && (cycling || line_search_needed(iteration, m0, m1)) {
-            line_search(system, config, start, delta, trial_work, &scaled, (m0, m1))
+            let alpha = line_search(system, config, start, delta, trial_work, &scaled, (m0, m1));
+            trial_measure = scaled.measure(trial_work);
+            alpha
         } else {
             1.0
         };
         std::mem::swap(work, trial_work);
-        (fr, mr) = residual_maxima(&work.residual, constrained);
+        measure = trial_measure;
+        (fr, mr) = measure.residual;
         if iteration >= EARLY_DIVERGENCE_FROM && system.iterate_diverged(work) {
             return Err(NewtonFailure::Diverged {
                 iterations: iteration,
@@ -363,7 +396,7 @@ fn solve_with<S: NewtonSystem>(
             iteration,
             alpha,
             residual: (fr, mr),
-            tolerance: tolerances(settings, work, constrained, load),
+            tolerance: measure.tolerance,
             correction: correction_maxima(delta, alpha),
         };
         it.log();
@@ -410,7 +443,12 @@ struct Merit<'s> {
 
 impl Merit<'_> {
     fn of(&self, a: &Assembly) -> f64 {
-        merit(a, self.constrained, self.settings, self.load)
+        self.measure(a).merit
+    }
+
+    /// The maxima, tolerances and merit of `a`.
+    fn measure(&self, a: &Assembly) -> Measure {
+        Measure::of(a, self.constrained, self.settings, self.load)
     }
 }
 

@@ -145,9 +145,40 @@ impl LoadOutput<'_> {
         self.tangent.add(i, j, -d);
     }
 
-    /// ∂f_ext[i]/∂v[j] (enters the tangent times γ/(β·Δt)).
-    pub(crate) fn add_d_force_d_velocity(&mut self, i: usize, j: usize, d: f64) {
-        self.tangent.add(i, j, -self.velocity_factor * d);
+    /// ∂f_ext/∂q on the 3×3 block at DOFs `(i₀, j₀)` (a node's translations or rotations,
+    /// [`LineMatrix::add_block3`]): `d(r, c)` = ∂f_ext[i₀ + r]/∂q[j₀ + c]. An exact zero
+    /// leaves its entry as it is (as a skipped [`Self::add_d_force_d_position`]).
+    pub(crate) fn add_d_force_d_position_block3(
+        &mut self,
+        i0: usize,
+        j0: usize,
+        d: impl Fn(usize, usize) -> f64,
+    ) {
+        self.tangent.add_block3(i0, j0, |r, c| nonzero_or_identity(-d(r, c)));
+    }
+
+    /// ∂f_ext/∂v on the 3×3 block at DOFs `(i₀, j₀)` (enters the tangent times γ/(β·Δt);
+    /// as [`Self::add_d_force_d_position_block3`]).
+    pub(crate) fn add_d_force_d_velocity_block3(
+        &mut self,
+        i0: usize,
+        j0: usize,
+        d: impl Fn(usize, usize) -> f64,
+    ) {
+        let vf = self.velocity_factor;
+        self.tangent
+            .add_block3(i0, j0, |r, c| nonzero_or_identity(-vf * d(r, c)));
+    }
+}
+
+/// `v`, or −0 (the identity of addition: `x + (−0) = x` for every x, −0 included) when `v`
+/// is a zero of either sign.
+#[inline]
+fn nonzero_or_identity(v: f64) -> f64 {
+    if v != 0.0 {
+        v
+    } else {
+        -0.0
     }
 }
 
