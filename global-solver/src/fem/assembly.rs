@@ -250,14 +250,16 @@ fn add_element(
 ) {
     let [n1, n2] = line.mesh.elements[ei].nodes;
     let dofs = [6 * n1, 6 * n2];
-    for a in 0..12 {
-        let ga = dofs[a / 6] + a % 6;
-        out.residual[ga] += r.force[a];
-        out.internal_force[ga] += r.force[a];
-        if a % 6 < 3 {
-            scales.force_n = scales.force_n.max(r.force[a].abs());
-        } else {
-            scales.moment_nm = scales.moment_nm.max(r.force[a].abs());
+    for (f, &o) in r.force.as_slice().chunks_exact(DOF_PER_NODE).zip(&dofs) {
+        let residual = &mut out.residual[o..o + DOF_PER_NODE];
+        let internal = &mut out.internal_force[o..o + DOF_PER_NODE];
+        for k in 0..DOF_PER_NODE {
+            residual[k] += f[k];
+            internal[k] += f[k];
+        }
+        for k in 0..3 {
+            scales.force_n = scales.force_n.max(f[k].abs());
+            scales.moment_nm = scales.moment_nm.max(f[3 + k].abs());
         }
     }
     out.tangent

@@ -320,16 +320,20 @@ fn add_element_load(out: &mut LoadOutput<'_>, nodes: [usize; 2], h: &ElementHydr
     }
     for (ra, &i0) in first.iter().enumerate() {
         for (cb, &j0) in first.iter().enumerate() {
-            out.add_d_force_d_position_block3(i0, j0, |r, c| {
-                h.d_force_d_x[(3 * ra + r, 3 * cb + c)]
-            });
+            let d = h
+                .d_force_d_x
+                .fixed_view::<3, 3>(3 * ra, 3 * cb)
+                .into_owned();
+            out.add_d_force_d_position_block3(i0, j0, &d);
         }
     }
     for (ra, &i0) in first.iter().enumerate() {
         for (cb, &j0) in first.iter().enumerate() {
-            out.add_d_force_d_velocity_block3(i0, j0, |r, c| {
-                h.d_force_d_v[(3 * ra + r, 3 * cb + c)]
-            });
+            let d = h
+                .d_force_d_v
+                .fixed_view::<3, 3>(3 * ra, 3 * cb)
+                .into_owned();
+            out.add_d_force_d_velocity_block3(i0, j0, &d);
         }
     }
 }

@@ -170,26 +170,34 @@ impl NewtonFailure {
 /// component counting as infinite) and over the held DOFs (`[1]`, the support reactions),
 /// in one pass.
 fn residual_maxima(r: &[f64], constrained: &[bool]) -> [(f64, f64); 2] {
-    let mut out = [(0.0f64, 0.0f64); 2];
-    for (node, held) in r
-        .chunks(DOF_PER_NODE)
-        .zip(constrained.chunks(DOF_PER_NODE))
-    {
-        for (k, (&v, &c)) in node.iter().zip(held).enumerate() {
-            let a = if v.is_finite() {
-                v.abs()
-            } else {
-                f64::INFINITY
-            };
-            let slot = &mut out[usize::from(c)];
-            if k < 3 {
-                slot.0 = slot.0.max(a);
-            } else {
-                slot.1 = slot.1.max(a);
-            }
+    // Lane-wise maxima over the nodes (the order of a maximum does not matter), each DOF
+    // into the free or the held lanes (the other gets 0, which changes no maximum ≥ 0).
+    let mut free = [0.0f64; DOF_PER_NODE];
+    let mut held = [0.0f64; DOF_PER_NODE];
+    let mut add = |k: usize, v: f64, c: bool| {
+        let a = if v.is_finite() {
+            v.abs()
+        } else {
+            f64::INFINITY
+        };
+        free[k] = free[k].max(if c { 0.0 } else { a });
+        held[k] = held[k].max(if c { a } else { 0.0 });
+    };
+    let (rn, cn) = (
+        r.chunks_exact(DOF_PER_NODE),
+        constrained.chunks_exact(DOF_PER_NODE),
+    );
+    let (rr, cr) = (rn.remainder(), cn.remainder());
+    for (node, c) in rn.zip(cn) {
+        for k in 0..DOF_PER_NODE {
+            add(k, node[k], c[k]);
         }
     }
-    out
+    for (k, (&v, &c)) in rr.iter().zip(cr).enumerate() {
+        add(k, v, c);
+    }
+    let split = |m: [f64; DOF_PER_NODE]| (m[0].max(m[1]).max(m[2]), m[3].max(m[4]).max(m[5]));
+    [split(free), split(held)]
 }
 
 /// The out-of-balance tolerances (force N, moment N·m) of the current assembly: with an
@@ -267,17 +275,26 @@ fn ratio_to_floor(r: &[f64], floor: &[f64], constrained: &[bool]) -> f64 {
 /// The scaled residual norm of the line search, `√Σ (r_i / tol_i)²` over the free DOFs, with
 /// the tolerances `(tf, tm)` of forces and moments (infinite when the sum overflows).
 fn scaled_norm(r: &[f64], constrained: &[bool], (tf, tm): (f64, f64)) -> f64 {
-    let t = [tf.max(1e-30), tm.max(1e-30)];
+    let (tf, tm) = (tf.max(1e-30), tm.max(1e-30));
+    let t = [tf, tf, tf, tm, tm, tm];
     let mut sum = 0.0;
-    for (node, held) in r
-        .chunks(DOF_PER_NODE)
-        .zip(constrained.chunks(DOF_PER_NODE))
-    {
-        for (k, (&v, &c)) in node.iter().zip(held).enumerate() {
-            if !c {
-                sum += (v / t[usize::from(k >= 3)]).powi(2);
-            }
+    // In DOF order (a sum's order matters); a held DOF adds 0 (sum ≥ 0 is unchanged).
+    let mut add = |k: usize, v: f64, c: bool| {
+        let term = (v / t[k]).powi(2);
+        sum += if c { 0.0 } else { term };
+    };
+    let (rn, cn) = (
+        r.chunks_exact(DOF_PER_NODE),
+        constrained.chunks_exact(DOF_PER_NODE),
+    );
+    let (rr, cr) = (rn.remainder(), cn.remainder());
+    for (node, c) in rn.zip(cn) {
+        for k in 0..DOF_PER_NODE {
+            add(k, node[k], c[k]);
         }
+    }
+    for (k, (&v, &c)) in rr.iter().zip(cr).enumerate() {
+        add(k, v, c);
     }
     if sum.is_finite() {
         sum.sqrt()
@@ -641,13 +658,19 @@ impl StallWatch {
 
 /// Largest translation and rotation of the correction `alpha·delta`.
 fn correction_maxima(delta: &[f64], alpha: f64) -> (f64, f64) {
-    let (mut du, mut dw) = (0.0f64, 0.0f64);
-    for (i, d) in delta.iter().enumerate() {
-        if i % 6 < 3 {
-            du = du.max((alpha * d).abs());
-        } else {
-            dw = dw.max((alpha * d).abs());
+    // Lane-wise over the nodes (the order of a maximum does not matter).
+    let mut lanes = [0.0f64; DOF_PER_NODE];
+    let nodes = delta.chunks_exact(DOF_PER_NODE);
+    for (k, d) in nodes.remainder().iter().enumerate() {
+        lanes[k] = lanes[k].max((alpha * d).abs());
+    }
+    for node in nodes {
+        for k in 0..DOF_PER_NODE {
+            lanes[k] = lanes[k].max((alpha * node[k]).abs());
         }
     }
-    (du, dw)
+    (
+        lanes[0].max(lanes[1]).max(lanes[2]),
+        lanes[3].max(lanes[4]).max(lanes[5]),
+    )
 }

@@ -146,28 +146,31 @@ impl LoadOutput<'_> {
     }
 
     /// ∂f_ext/∂q on the 3×3 block at DOFs `(i₀, j₀)` (a node's translations or rotations,
-    /// [`LineMatrix::add_block3`]): `d(r, c)` = ∂f_ext[i₀ + r]/∂q[j₀ + c]. An exact zero
+    /// [`LineMatrix::add_block3`]): `d[(r, c)]` = ∂f_ext[i₀ + r]/∂q[j₀ + c]. An exact zero
     /// leaves its entry as it is (as a skipped [`Self::add_d_force_d_position`]).
+    #[inline]
     pub(crate) fn add_d_force_d_position_block3(
         &mut self,
         i0: usize,
         j0: usize,
-        d: impl Fn(usize, usize) -> f64,
+        d: &nalgebra::Matrix3<f64>,
     ) {
-        self.tangent.add_block3(i0, j0, |r, c| nonzero_or_identity(-d(r, c)));
+        let v = d.map(|x| nonzero_or_identity(-x));
+        self.tangent.add_block3(i0, j0, |r, c| v[(r, c)]);
     }
 
     /// ∂f_ext/∂v on the 3×3 block at DOFs `(i₀, j₀)` (enters the tangent times γ/(β·Δt);
     /// as [`Self::add_d_force_d_position_block3`]).
+    #[inline]
     pub(crate) fn add_d_force_d_velocity_block3(
         &mut self,
         i0: usize,
         j0: usize,
-        d: impl Fn(usize, usize) -> f64,
+        d: &nalgebra::Matrix3<f64>,
     ) {
         let vf = self.velocity_factor;
-        self.tangent
-            .add_block3(i0, j0, |r, c| nonzero_or_identity(-vf * d(r, c)));
+        let v = d.map(|x| nonzero_or_identity(-vf * x));
+        self.tangent.add_block3(i0, j0, |r, c| v[(r, c)]);
     }
 }
 
