@@ -16,7 +16,7 @@
 
 use super::round_off::{residual_floor, FLOOR_FACTOR};
 use crate::fem::assembly::Assembly;
-use crate::fem::configuration::Configuration;
+use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::input::NewtonSettings;
 use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
 use serde::Serialize;
@@ -166,30 +166,38 @@ impl NewtonFailure {
     }
 }
 
-/// Largest free residual components (force, moment).
-fn residual_maxima(r: &[f64], constrained: &[bool]) -> (f64, f64) {
-    let (mut f, mut m) = (0.0f64, 0.0f64);
-    for (i, (&v, &c)) in r.iter().zip(constrained).enumerate() {
-        if !c {
-            let a = if v.is_finite() {
-                v.abs()
-            } else {
-                f64::INFINITY
-            };
-            if i % 6 < 3 {
-                f = f.max(a);
-            } else {
-                m = m.max(a);
-            }
+/// Largest residual components (force, moment) over the free DOFs (`[0]`, a non-finite
+/// component counting as infinite) and over the held DOFs (`[1]`, the support reactions),
+/// in one pass.
+fn residual_maxima(r: &[f64], constrained: &[bool]) -> [(f64, f64); 2] {
+    // Lane-wise maxima over the nodes (the order of a maximum does not matter), each DOF
+    // into the free or the held lanes (the other gets 0, which changes no maximum ≥ 0).
+    let mut free = [0.0f64; DOF_PER_NODE];
+    let mut held = [0.0f64; DOF_PER_NODE];
+    let mut add = |k: usize, v: f64, c: bool| {
+        let a = if v.is_finite() {
+            v.abs()
+        } else {
+            f64::INFINITY
+        };
+        free[k] = free[k].max(if c { 0.0 } else { a });
+        held[k] = held[k].max(if c { a } else { 0.0 });
+    };
+    let (rn, cn) = (
+        r.chunks_exact(DOF_PER_NODE),
+        constrained.chunks_exact(DOF_PER_NODE),
+    );
+    let (rr, cr) = (rn.remainder(), cn.remainder());
+    for (node, c) in rn.zip(cn) {
+        for k in 0..DOF_PER_NODE {
+            add(k, node[k], c[k]);
         }
     }
-    (f, m)
-}
-
-/// Largest support reaction component (residual at a held DOF), force and moment.
-fn reaction_maxima(r: &[f64], constrained: &[bool]) -> (f64, f64) {
-    let free: Vec<bool> = constrained.iter().map(|c| !c).collect();
-    residual_maxima(r, &free)
+    for (k, (&v, &c)) in rr.iter().zip(cr).enumerate() {
+        add(k, v, c);
+    }
+    let split = |m: [f64; DOF_PER_NODE]| (m[0].max(m[1]).max(m[2]), m[3].max(m[4]).max(m[5]));
+    [split(free), split(held)]
 }
 
 /// The out-of-balance tolerances (force N, moment N·m) of the current assembly: with an
@@ -197,14 +205,14 @@ fn reaction_maxima(r: &[f64], constrained: &[bool]) -> (f64, f64) {
 /// the scale-aware default); by default `relative × F` with the load scale
 /// `F = max(applied loads, support reactions, largest element nodal force)` and
 /// `relative × max(F·l̄, largest element moment)` for moments (l̄ the mean element length:
-/// a force error f over an element does work like a moment error f·l̄).
+/// a force error f over an element does work like a moment error f·l̄). `reactions`: the
+/// largest support reaction components ([`residual_maxima`]).
 fn tolerances(
     s: &NewtonSettings,
     a: &Assembly,
-    constrained: &[bool],
+    (rf, rm): (f64, f64),
     load: LoadScale,
 ) -> (f64, f64) {
-    let (rf, rm) = reaction_maxima(&a.residual, constrained);
     let scale_f = load.force_n.max(rf).max(a.force_scale_n);
     let scale_m = (scale_f * load.length_m).max(rm).max(a.moment_scale_nm);
     let tf = match s.force_tolerance_n {
@@ -216,6 +224,28 @@ fn tolerances(
         None => s.relative_tolerance * scale_m,
     };
     (tf, tm)
+}
+
+/// What the iterations read of one assembly: the largest free out-of-balance (force N,
+/// moment N·m), its tolerances and the scaled residual norm, from one pass for the maxima
+/// and one for the norm.
+#[derive(Debug, Clone, Copy)]
+struct Measure {
+    residual: (f64, f64),
+    tolerance: (f64, f64),
+    merit: f64,
+}
+
+impl Measure {
+    fn of(a: &Assembly, constrained: &[bool], s: &NewtonSettings, load: LoadScale) -> Self {
+        let [free, held] = residual_maxima(&a.residual, constrained);
+        let tolerance = tolerances(s, a, held, load);
+        Measure {
+            residual: free,
+            tolerance,
+            merit: scaled_norm(&a.residual, constrained, tolerance),
+        }
+    }
 }
 
 /// Largest ratio over the free DOFs of the out-of-balance to its tolerance raised to the
@@ -242,15 +272,29 @@ fn ratio_to_floor(r: &[f64], floor: &[f64], constrained: &[bool]) -> f64 {
         })
 }
 
-/// A scaled residual norm for the line search.
-fn merit(a: &Assembly, constrained: &[bool], s: &NewtonSettings, load: LoadScale) -> f64 {
-    let (tf, tm) = tolerances(s, a, constrained, load);
+/// The scaled residual norm of the line search, `√Σ (r_i / tol_i)²` over the free DOFs, with
+/// the tolerances `(tf, tm)` of forces and moments (infinite when the sum overflows).
+fn scaled_norm(r: &[f64], constrained: &[bool], (tf, tm): (f64, f64)) -> f64 {
+    let (tf, tm) = (tf.max(1e-30), tm.max(1e-30));
+    let t = [tf, tf, tf, tm, tm, tm];
     let mut sum = 0.0;
-    for (i, (&v, &c)) in a.residual.iter().zip(constrained).enumerate() {
-        if !c {
-            let t = if i % 6 < 3 { tf } else { tm };
-            sum += (v / t.max(1e-30)).powi(2);
+    // In DOF order (a sum's order matters); a held DOF adds 0 (sum ≥ 0 is unchanged).
+    let mut add = |k: usize, v: f64, c: bool| {
+        let term = (v / t[k]).powi(2);
+        sum += if c { 0.0 } else { term };
+    };
+    let (rn, cn) = (
+        r.chunks_exact(DOF_PER_NODE),
+        constrained.chunks_exact(DOF_PER_NODE),
+    );
+    let (rr, cr) = (rn.remainder(), cn.remainder());
+    for (node, c) in rn.zip(cn) {
+        for k in 0..DOF_PER_NODE {
+            add(k, node[k], c[k]);
         }
+    }
+    for (k, (&v, &c)) in rr.iter().zip(cr).enumerate() {
+        add(k, v, c);
     }
     if sum.is_finite() {
         sum.sqrt()
@@ -318,7 +362,14 @@ fn solve_with<S: NewtonSystem>(
     // Configuration at the start of the iteration (for the line search; overwritten before
     // it is read).
     let start = start.get_or_insert_with(|| config.clone());
-    let (mut fr, mut mr) = residual_maxima(&work.residual, constrained);
+    let scaled = Merit {
+        constrained,
+        settings,
+        load,
+    };
+    // The measure of `work` (carried over from the trial it was, not measured twice).
+    let mut measure = scaled.measure(work);
+    let (mut fr, mut mr) = measure.residual;
     let initial_fr = fr;
     // The merits of the last two full-step trials (a 2-cycle repeats the one before last).
     let mut trial_merits = [f64::NAN; 2];
@@ -334,24 +385,23 @@ fn solve_with<S: NewtonSystem>(
             return Err(NewtonFailure::NonFinite { iteration });
         }
         copy_configuration(start, config);
-        let scaled = Merit {
-            constrained,
-            settings,
-            load,
-        };
-        let m0 = scaled.of(work);
+        let m0 = measure.merit;
         config.apply(delta, 1.0);
         system.evaluate(config, trial_work);
-        let m1 = scaled.of(trial_work);
+        let mut trial_measure = scaled.measure(trial_work);
+        let m1 = trial_measure.merit;
         let cycling = two_cycle(iteration, m1, trial_merits[0]);
         trial_merits = [trial_merits[1], m1];
         let alpha = if settings.line_search && (cycling || line_search_needed(iteration, m0, m1)) {
-            line_search(system, config, start, delta, trial_work, &scaled, (m0, m1))
+            let alpha = line_search(system, config, start, delta, trial_work, &scaled, (m0, m1));
+            trial_measure = scaled.measure(trial_work);
+            alpha
         } else {
             1.0
         };
         std::mem::swap(work, trial_work);
-        (fr, mr) = residual_maxima(&work.residual, constrained);
+        measure = trial_measure;
+        (fr, mr) = measure.residual;
         if iteration >= EARLY_DIVERGENCE_FROM && system.iterate_diverged(work) {
             return Err(NewtonFailure::Diverged {
                 iterations: iteration,
@@ -363,7 +413,7 @@ fn solve_with<S: NewtonSystem>(
             iteration,
             alpha,
             residual: (fr, mr),
-            tolerance: tolerances(settings, work, constrained, load),
+            tolerance: measure.tolerance,
             correction: correction_maxima(delta, alpha),
         };
         it.log();
@@ -410,7 +460,12 @@ struct Merit<'s> {
 
 impl Merit<'_> {
     fn of(&self, a: &Assembly) -> f64 {
-        merit(a, self.constrained, self.settings, self.load)
+        self.measure(a).merit
+    }
+
+    /// The maxima, tolerances and merit of `a`.
+    fn measure(&self, a: &Assembly) -> Measure {
+        Measure::of(a, self.constrained, self.settings, self.load)
     }
 }
 
@@ -603,13 +658,19 @@ impl StallWatch {
 
 /// Largest translation and rotation of the correction `alpha·delta`.
 fn correction_maxima(delta: &[f64], alpha: f64) -> (f64, f64) {
-    let (mut du, mut dw) = (0.0f64, 0.0f64);
-    for (i, d) in delta.iter().enumerate() {
-        if i % 6 < 3 {
-            du = du.max((alpha * d).abs());
-        } else {
-            dw = dw.max((alpha * d).abs());
+    // Lane-wise over the nodes (the order of a maximum does not matter).
+    let mut lanes = [0.0f64; DOF_PER_NODE];
+    let nodes = delta.chunks_exact(DOF_PER_NODE);
+    for (k, d) in nodes.remainder().iter().enumerate() {
+        lanes[k] = lanes[k].max((alpha * d).abs());
+    }
+    for node in nodes {
+        for k in 0..DOF_PER_NODE {
+            lanes[k] = lanes[k].max((alpha * node[k]).abs());
         }
     }
-    (du, dw)
+    (
+        lanes[0].max(lanes[1]).max(lanes[2]),
+        lanes[3].max(lanes[4]).max(lanes[5]),
+    )
 }

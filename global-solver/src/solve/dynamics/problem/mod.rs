@@ -145,9 +145,43 @@ impl LoadOutput<'_> {
         self.tangent.add(i, j, -d);
     }
 
-    /// ∂f_ext[i]/∂v[j] (enters the tangent times γ/(β·Δt)).
-    pub(crate) fn add_d_force_d_velocity(&mut self, i: usize, j: usize, d: f64) {
-        self.tangent.add(i, j, -self.velocity_factor * d);
+    /// ∂f_ext/∂q on the 3×3 block at DOFs `(i₀, j₀)` (a node's translations or rotations,
+    /// [`LineMatrix::add_block3`]): `d[(r, c)]` = ∂f_ext[i₀ + r]/∂q[j₀ + c]. An exact zero
+    /// leaves its entry as it is (as a skipped [`Self::add_d_force_d_position`]).
+    #[inline]
+    pub(crate) fn add_d_force_d_position_block3(
+        &mut self,
+        i0: usize,
+        j0: usize,
+        d: &nalgebra::Matrix3<f64>,
+    ) {
+        let v = d.map(|x| nonzero_or_identity(-x));
+        self.tangent.add_block3(i0, j0, |r, c| v[(r, c)]);
+    }
+
+    /// ∂f_ext/∂v on the 3×3 block at DOFs `(i₀, j₀)` (enters the tangent times γ/(β·Δt);
+    /// as [`Self::add_d_force_d_position_block3`]).
+    #[inline]
+    pub(crate) fn add_d_force_d_velocity_block3(
+        &mut self,
+        i0: usize,
+        j0: usize,
+        d: &nalgebra::Matrix3<f64>,
+    ) {
+        let vf = self.velocity_factor;
+        let v = d.map(|x| nonzero_or_identity(-vf * x));
+        self.tangent.add_block3(i0, j0, |r, c| v[(r, c)]);
+    }
+}
+
+/// `v`, or −0 (the identity of addition: `x + (−0) = x` for every x, −0 included) when `v`
+/// is a zero of either sign.
+#[inline]
+fn nonzero_or_identity(v: f64) -> f64 {
+    if v != 0.0 {
+        v
+    } else {
+        -0.0
     }
 }
 
