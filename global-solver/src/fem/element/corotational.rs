@@ -71,7 +71,17 @@ struct Kinematics {
     pn2: Vector3<f64>,
 }
 
-fn kinematics(n: &ElementNodes) -> Kinematics {
+/// The chord frame of the nodes (module documentation): `lₙ`, `[r₁ r₂ r₃]`, the reference
+/// vector `q` and the nodes' second and third axes `q₁`, `q₂`, `p₁`, `p₂` (global axes).
+struct ChordFrame {
+    ln: f64,
+    rr: Matrix3<f64>,
+    q: Vector3<f64>,
+    axes: [Vector3<f64>; 4],
+}
+
+#[inline(always)]
+fn chord_frame(n: &ElementNodes) -> ChordFrame {
     let d = n.x2 - n.x1;
     let ln = d.norm();
     let r1 = d / ln;
@@ -85,6 +95,21 @@ fn kinematics(n: &ElementNodes) -> Kinematics {
     let r3 = r1.cross(&q).normalize();
     let r2 = r3.cross(&r1);
     let rr = Matrix3::from_columns(&[r1, r2, r3]);
+    ChordFrame {
+        ln,
+        rr,
+        q,
+        axes: [q1, q2, p1, p2],
+    }
+}
+
+fn kinematics(n: &ElementNodes) -> Kinematics {
+    let ChordFrame {
+        ln,
+        rr,
+        q,
+        axes: [q1, q2, p1, p2],
+    } = chord_frame(n);
     let rt = rr.transpose();
     let qr = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(rr));
     let theta1 = log_map(&(qr.inverse() * n.triad1));
@@ -181,9 +206,11 @@ impl CorotatedFrame {
         }
     }
 
-    /// Element frame `[r₁ r₂ r₃]`.
-    pub fn axes(&self) -> Matrix3<f64> {
-        self.kin.rr
+    /// The element frame `[r₁ r₂ r₃]` of `nodes` alone, without the local rotations (the
+    /// same numbers as the frame of `CorotatedFrame::new(nodes)`, at a fraction of the cost: no
+    /// quaternion of the frame, no logarithms).
+    pub fn axes_of(nodes: &ElementNodes) -> Matrix3<f64> {
+        chord_frame(nodes).rr
     }
 
     /// The local deformations `[ū, θ̄₁, θ̄₂]` of an element of unstretched length `l0`.

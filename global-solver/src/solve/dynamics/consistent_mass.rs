@@ -77,6 +77,62 @@ pub fn local_mass_matrix(l: f64, mu_axial: f64, mu_transverse: f64, j_node: f64)
     m
 }
 
+/// The coupling group of each local DOF in [`local_mass_matrix`]: axial `(u₁, u₂)`, bending
+/// `(v, θz)`, bending `(w, θy)`, torsion of node 1, torsion of node 2. Entries between DOFs of
+/// different groups are structural zeros.
+const GROUP: [u8; 12] = [0, 1, 2, 3, 2, 1, 0, 1, 2, 4, 2, 1];
+
+/// For each 3-row block `bi` and local column `c`: the one row of the block (0..3) in the
+/// group of `c` (its only possibly non-zero entry in that column), or 3 for none.
+const ROW_IN_BLOCK: [[u8; 12]; 4] = row_in_block();
+
+const fn row_in_block() -> [[u8; 12]; 4] {
+    let mut t = [[3u8; 12]; 4];
+    let mut bi = 0;
+    while bi < 4 {
+        let mut c = 0;
+        while c < 12 {
+            let mut k = 0;
+            while k < 3 {
+                if GROUP[3 * bi + k] == GROUP[c] {
+                    t[bi][c] = k as u8;
+                }
+                k += 1;
+            }
+            c += 1;
+        }
+        bi += 1;
+    }
+    t
+}
+
+/// `M = E·M_l·Eᵀ`, `E = diag(R, R, R, R)`: every 3×3 block `(R·L)·Rᵀ` with the product `R·L`
+/// taken over the one structurally non-zero entry of each column of `L` ([`GROUP`]). The
+/// terms left out are exact zeros, so the blocks are the dense products' numbers (up to the
+/// sign of an entry that is exactly zero).
+fn rotated_to_global(local: &Matrix12, r: &Matrix3<f64>) -> Matrix12 {
+    let rt = r.transpose();
+    let mut g = Matrix12::zeros();
+    for bi in 0..4 {
+        for bj in 0..4 {
+            let mut rl = Matrix3::zeros();
+            for m in 0..3 {
+                let c = 3 * bj + m;
+                let k = ROW_IN_BLOCK[bi][c] as usize;
+                if k < 3 {
+                    let l = local[(3 * bi + k, c)];
+                    for i in 0..3 {
+                        rl[(i, m)] = r[(i, k)] * l;
+                    }
+                }
+            }
+            let blk = rl * rt;
+            g.fixed_view_mut::<3, 3>(3 * bi, 3 * bj).copy_from(&blk);
+        }
+    }
+    g
+}
+
 /// The global consistent mass matrix of every element of `line` in `config` into `out`, in
 /// still water.
 pub fn consistent_mass(
@@ -124,15 +180,8 @@ pub fn consistent_mass_in_sea(
                 0.0
             };
         let local = local_mass_matrix(l, m.mass_kg_per_m, mu_t, 0.5 * m.rotary_inertia_kg_m * l);
-        let frame = CorotatedFrame::new(&line.element_nodes(config, ei));
-        let r = frame.axes();
-        let mut g = Matrix12::zeros();
-        for bi in 0..4 {
-            for bj in 0..4 {
-                let blk = r * local.fixed_view::<3, 3>(3 * bi, 3 * bj) * r.transpose();
-                g.fixed_view_mut::<3, 3>(3 * bi, 3 * bj).copy_from(&blk);
-            }
-        }
+        let r = CorotatedFrame::axes_of(&line.element_nodes(config, ei));
+        let mut g = rotated_to_global(&local, &r);
         if !fully_wet && s1 + s2 > 0.0 {
             let t = r.column(0).into_owned();
             let p = Matrix3::identity() - t * t.transpose();
@@ -166,6 +215,25 @@ pub fn assembled(line: &LineModel, matrices: &[Matrix12]) -> nalgebra::DMatrix<f
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The sparse rotation to global axes gives the dense product `R·L·Rᵀ` of every block.
+    #[test]
+    fn rotation_to_global_equals_the_dense_block_products() {
+        let local = local_mass_matrix(2.5, 3.0, 4.5, 0.7);
+        let r = nalgebra::Rotation3::from_scaled_axis(nalgebra::Vector3::new(0.3, -1.1, 0.6))
+            .into_inner();
+        let g = rotated_to_global(&local, &r);
+        for bi in 0..4 {
+            for bj in 0..4 {
+                let dense = r * local.fixed_view::<3, 3>(3 * bi, 3 * bj) * r.transpose();
+                assert_eq!(
+                    g.fixed_view::<3, 3>(3 * bi, 3 * bj),
+                    dense,
+                    "block {bi} {bj}"
+                );
+            }
+        }
+    }
 
     /// Rigid translation: total mass; rigid rotation about the midpoint: the rod's ∫μx² ds.
     #[test]
