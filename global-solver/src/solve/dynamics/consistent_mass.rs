@@ -106,28 +106,68 @@ const fn row_in_block() -> [[u8; 12]; 4] {
     t
 }
 
-/// `M = E·M_l·Eᵀ`, `E = diag(R, R, R, R)`: every 3×3 block `(R·L)·Rᵀ` with the product `R·L`
-/// taken over the one structurally non-zero entry of each column of `L` ([`GROUP`]). The
-/// terms left out are exact zeros, so the blocks are the dense products' numbers (up to the
-/// sign of an entry that is exactly zero).
+/// The block `(R·L)·Rᵀ` of the 3×3 block `(bi, bj)` of `local`, the product `R·L` taken over
+/// the one structurally non-zero entry of each column of `L` ([`GROUP`]): the terms left out
+/// are exact zeros, so the block is the dense product's numbers (up to the sign of an entry
+/// that is exactly zero).
+#[inline(always)]
+fn rotated_block(
+    local: &Matrix12,
+    r: &Matrix3<f64>,
+    rt: &Matrix3<f64>,
+    bi: usize,
+    bj: usize,
+) -> Matrix3<f64> {
+    let mut rl = Matrix3::zeros();
+    for m in 0..3 {
+        let c = 3 * bj + m;
+        let k = ROW_IN_BLOCK[bi][c] as usize;
+        if k < 3 {
+            let l = local[(3 * bi + k, c)];
+            for i in 0..3 {
+                rl[(i, m)] = r[(i, k)] * l;
+            }
+        }
+    }
+    rl * rt
+}
+
+/// `M = E·M_l·Eᵀ`, `E = diag(R, R, R, R)`, block by block ([`rotated_block`]). Eight of the
+/// sixteen local blocks repeat another exactly or its exact negative (node 2's blocks of
+/// [`local_mass_matrix`]: `L₂₂ = L₀₀`, `L₂₀ = L₀₂`, `L₃₃ = L₁₁`, `L₃₁ = L₁₃`, `L₂₃ = −L₀₁`,
+/// `L₃₂ = −L₁₀`, `L₂₁ = −L₀₃`, `L₃₀ = −L₁₂`, the Hermite entries `±22l`, `±13l` and the
+/// diagonal ones being the same products), and so do their rotations, bit for bit: those are
+/// copied.
 fn rotated_to_global(local: &Matrix12, r: &Matrix3<f64>) -> Matrix12 {
+    const COMPUTED: [(usize, usize); 8] = [
+        (0, 0),
+        (0, 2),
+        (1, 1),
+        (1, 3),
+        (0, 1),
+        (1, 0),
+        (0, 3),
+        (1, 2),
+    ];
+    /// The block each computed one also gives: `(bi, bj, negated)`.
+    const COPY: [(usize, usize, bool); 8] = [
+        (2, 2, false),
+        (2, 0, false),
+        (3, 3, false),
+        (3, 1, false),
+        (2, 3, true),
+        (3, 2, true),
+        (2, 1, true),
+        (3, 0, true),
+    ];
     let rt = r.transpose();
     let mut g = Matrix12::zeros();
-    for bi in 0..4 {
-        for bj in 0..4 {
-            let mut rl = Matrix3::zeros();
-            for m in 0..3 {
-                let c = 3 * bj + m;
-                let k = ROW_IN_BLOCK[bi][c] as usize;
-                if k < 3 {
-                    let l = local[(3 * bi + k, c)];
-                    for i in 0..3 {
-                        rl[(i, m)] = r[(i, k)] * l;
-                    }
-                }
-            }
-            let blk = rl * rt;
-            g.fixed_view_mut::<3, 3>(3 * bi, 3 * bj).copy_from(&blk);
+    for (&(bi, bj), &(ci, cj, negated)) in COMPUTED.iter().zip(&COPY) {
+        let blk = rotated_block(local, r, &rt, bi, bj);
+        g.fixed_view_mut::<3, 3>(3 * bi, 3 * bj).copy_from(&blk);
+        let mut dst = g.fixed_view_mut::<3, 3>(3 * ci, 3 * cj);
+        for (d, x) in dst.iter_mut().zip(blk.iter()) {
+            *d = if negated { -*x } else { *x };
         }
     }
     g
