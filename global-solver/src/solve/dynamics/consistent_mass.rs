@@ -138,7 +138,8 @@ fn rotated_block(
 /// `L₃₂ = −L₁₀`, `L₂₁ = −L₀₃`, `L₃₀ = −L₁₂`, the Hermite entries `±22l`, `±13l` and the
 /// diagonal ones being the same products), and so do their rotations, bit for bit: those are
 /// copied.
-fn rotated_to_global(local: &Matrix12, r: &Matrix3<f64>) -> Matrix12 {
+/// Every entry of `g` is overwritten.
+fn rotated_to_global(local: &Matrix12, r: &Matrix3<f64>, g: &mut Matrix12) {
     const COMPUTED: [(usize, usize); 8] = [
         (0, 0),
         (0, 2),
@@ -161,7 +162,6 @@ fn rotated_to_global(local: &Matrix12, r: &Matrix3<f64>) -> Matrix12 {
         (3, 0, true),
     ];
     let rt = r.transpose();
-    let mut g = Matrix12::zeros();
     for (&(bi, bj), &(ci, cj, negated)) in COMPUTED.iter().zip(&COPY) {
         let blk = rotated_block(local, r, &rt, bi, bj);
         g.fixed_view_mut::<3, 3>(3 * bi, 3 * bj).copy_from(&blk);
@@ -170,7 +170,6 @@ fn rotated_to_global(local: &Matrix12, r: &Matrix3<f64>) -> Matrix12 {
             *d = if negated { -*x } else { *x };
         }
     }
-    g
 }
 
 /// The global consistent mass matrix of every element of `line` in `config` into `out`, in
@@ -193,12 +192,14 @@ pub fn consistent_mass_in_sea(
     elevations_m: &[f64],
     out: &mut Vec<Matrix12>,
 ) {
-    out.clear();
-    for (ei, ((el, me), m)) in line
+    // Written in place (every entry of each matrix overwritten; no copies of 12×12s).
+    out.resize(line.elements.len(), Matrix12::zeros());
+    for (ei, (((el, me), m), g)) in line
         .elements
         .iter()
         .zip(&line.mesh.elements)
         .zip(masses)
+        .zip(out.iter_mut())
         .enumerate()
     {
         let l = el.local.length_m;
@@ -221,7 +222,7 @@ pub fn consistent_mass_in_sea(
             };
         let local = local_mass_matrix(l, m.mass_kg_per_m, mu_t, 0.5 * m.rotary_inertia_kg_m * l);
         let r = CorotatedFrame::axes_of(&line.element_nodes(config, ei));
-        let mut g = rotated_to_global(&local, &r);
+        rotated_to_global(&local, &r, g);
         if !fully_wet && s1 + s2 > 0.0 {
             let t = r.column(0).into_owned();
             let p = Matrix3::identity() - t * t.transpose();
@@ -231,7 +232,6 @@ pub fn consistent_mass_in_sea(
                 b += p * (ma * s);
             }
         }
-        out.push(g);
     }
 }
 
@@ -262,7 +262,8 @@ mod tests {
         let local = local_mass_matrix(2.5, 3.0, 4.5, 0.7);
         let r = nalgebra::Rotation3::from_scaled_axis(nalgebra::Vector3::new(0.3, -1.1, 0.6))
             .into_inner();
-        let g = rotated_to_global(&local, &r);
+        let mut g = Matrix12::from_element(f64::NAN);
+        rotated_to_global(&local, &r, &mut g);
         for bi in 0..4 {
             for bj in 0..4 {
                 let dense = r * local.fixed_view::<3, 3>(3 * bi, 3 * bj) * r.transpose();
