@@ -137,8 +137,7 @@ fn rotated_block(
 /// [`local_mass_matrix`]: `L₂₂ = L₀₀`, `L₂₀ = L₀₂`, `L₃₃ = L₁₁`, `L₃₁ = L₁₃`, `L₂₃ = −L₀₁`,
 /// `L₃₂ = −L₁₀`, `L₂₁ = −L₀₃`, `L₃₀ = −L₁₂`, the Hermite entries `±22l`, `±13l` and the
 /// diagonal ones being the same products), and so do their rotations, bit for bit: those are
-/// copied.
-/// Every entry of `g` is overwritten.
+/// copied. Every entry of `g` is overwritten.
 fn rotated_to_global(local: &Matrix12, r: &Matrix3<f64>, g: &mut Matrix12) {
     const COMPUTED: [(usize, usize); 8] = [
         (0, 0),
