@@ -3,9 +3,8 @@
 //! node by node, so the half-bandwidth is 11 and the cost is linear in the number of elements).
 
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
-use crate::fem::element::local::{local_response, LocalResponse};
 use crate::fem::element::{
-    element_response, CorotatedFrame, ElementResponse, Matrix12, SectionForces, Vector12,
+    element_response, element_response_into, ElementResponse, SectionForces,
 };
 use crate::fem::line_model::LineModel;
 use crate::fem::state::{ElementState, LineState, NodeState, StateStore};
@@ -145,14 +144,21 @@ fn add_elements(
     if !parallel {
         // One response, overwritten by every element (none built, zeroed and moved per
         // element).
-        let mut r = blank_response();
+        let mut r = ElementResponse::blank();
         for (ei, (committed, trial)) in elements
             .committed
             .iter()
             .zip(elements.trial.iter_mut())
             .enumerate()
         {
-            fill_element_response(line, config, ei, committed, trial, &mut r);
+            let nodes = line.element_nodes(config, ei);
+            element_response_into(
+                &nodes,
+                &line.elements[ei].local,
+                &committed.sections,
+                &mut trial.sections,
+                &mut r,
+            );
             add_element(line, config, loads, ei, &r, out, scales);
         }
         return;
@@ -190,51 +196,6 @@ fn element_at(
         &committed.sections,
         &mut trial.sections,
     )
-}
-
-/// [`element_at`] written into `r` (every field overwritten): the same computation as
-/// [`element_response`] — the co-rotated frame, the local response at its deformations, and
-/// the global force and tangent written in place — without a new response per element.
-/// Bit-identical to it (`parallel_assembly_is_bit_identical_to_serial` compares this serial
-/// path with the parallel one, which calls [`element_response`]).
-fn fill_element_response(
-    line: &LineModel,
-    config: &Configuration,
-    ei: usize,
-    committed: &ElementState,
-    trial: &mut ElementState,
-    r: &mut ElementResponse,
-) {
-    let nodes = line.element_nodes(config, ei);
-    let props = &line.elements[ei].local;
-    let frame = CorotatedFrame::new(&nodes);
-    let dl = frame.deformations(props.length_m);
-    r.local = local_response(props, &dl, &committed.sections, &mut trial.sections);
-    r.frame = frame.axes();
-    // The chord length lₙ = |x₂ − x₁|, as the frame computes it.
-    r.current_length_m = (nodes.x2 - nodes.x1).norm();
-    frame.write_global_force_and_tangent(
-        &r.local.force,
-        &r.local.tangent,
-        &mut r.force,
-        &mut r.tangent,
-    );
-}
-
-/// A response to be overwritten by [`fill_element_response`].
-fn blank_response() -> ElementResponse {
-    ElementResponse {
-        force: Vector12::zeros(),
-        tangent: Matrix12::zeros(),
-        frame: Matrix3::identity(),
-        current_length_m: 0.0,
-        local: LocalResponse {
-            force: nalgebra::SVector::zeros(),
-            tangent: nalgebra::SMatrix::zeros(),
-            gauss_curvature_per_m: Default::default(),
-            gauss_moment_nm: Default::default(),
-        },
-    }
 }
 
 /// Add element `ei`'s response `r` (force, tangent, section forces, frame) and then its

@@ -171,23 +171,51 @@ pub fn element_response(
     committed: &[SectionState; GAUSS_POINTS],
     trial: &mut [SectionState; GAUSS_POINTS],
 ) -> ElementResponse {
+    let mut r = ElementResponse::blank();
+    element_response_into(nodes, props, committed, trial, &mut r);
+    r
+}
+
+/// [`element_response`] written into `r`, every field overwritten (the serial assembly
+/// reuses one response for all elements instead of building, zeroing and moving ≈ 1.8 kB per
+/// element): the co-rotated frame, the local response at its deformations, and the global
+/// force and tangent written in place.
+pub fn element_response_into(
+    nodes: &ElementNodes,
+    props: &LocalProperties,
+    committed: &[SectionState; GAUSS_POINTS],
+    trial: &mut [SectionState; GAUSS_POINTS],
+    r: &mut ElementResponse,
+) {
     let frame = CorotatedFrame::new(nodes);
     let dl = frame.deformations(props.length_m);
-    // Built in place (the force and tangent written into the response, not moved into it).
-    let mut r = ElementResponse {
-        force: Vector12::zeros(),
-        tangent: Matrix12::zeros(),
-        frame: frame.kin.rr,
-        current_length_m: frame.kin.ln,
-        local: local_response(props, &dl, committed, trial),
-    };
+    r.local = local_response(props, &dl, committed, trial);
+    r.frame = frame.kin.rr;
+    r.current_length_m = frame.kin.ln;
     frame.write_global_force_and_tangent(
         &r.local.force,
         &r.local.tangent,
         &mut r.force,
         &mut r.tangent,
     );
-    r
+}
+
+impl ElementResponse {
+    /// A response of zeros, to be overwritten by [`element_response_into`].
+    pub fn blank() -> Self {
+        ElementResponse {
+            force: Vector12::zeros(),
+            tangent: Matrix12::zeros(),
+            frame: Matrix3::identity(),
+            current_length_m: 0.0,
+            local: LocalResponse {
+                force: nalgebra::SVector::zeros(),
+                tangent: nalgebra::SMatrix::zeros(),
+                gauss_curvature_per_m: Default::default(),
+                gauss_moment_nm: Default::default(),
+            },
+        }
+    }
 }
 
 /// The co-rotated frame of one element in its current configuration: the map from the

@@ -7,7 +7,8 @@ pub(crate) mod local;
 pub(crate) mod spin_map;
 
 pub use corotational::{
-    element_response, CorotatedFrame, ElementNodes, ElementResponse, Matrix12, Vector12,
+    element_response, element_response_into, CorotatedFrame, ElementNodes, ElementResponse,
+    Matrix12, Vector12,
 };
 pub use local::{LocalProperties, GAUSS_XI};
 
