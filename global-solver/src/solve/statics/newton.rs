@@ -183,19 +183,7 @@ fn residual_maxima(r: &[f64], constrained: &[bool]) -> [(f64, f64); 2] {
         free[k] = free[k].max(if c { 0.0 } else { a });
         held[k] = held[k].max(if c { a } else { 0.0 });
     };
-    let (rn, cn) = (
-        r.chunks_exact(DOF_PER_NODE),
-        constrained.chunks_exact(DOF_PER_NODE),
-    );
-    let (rr, cr) = (rn.remainder(), cn.remainder());
-    for (node, c) in rn.zip(cn) {
-        for k in 0..DOF_PER_NODE {
-            add(k, node[k], c[k]);
-        }
-    }
-    for (k, (&v, &c)) in rr.iter().zip(cr).enumerate() {
-        add(k, v, c);
-    }
+    for_each_dof(r, constrained, &mut add);
     let split = |m: [f64; DOF_PER_NODE]| (m[0].max(m[1]).max(m[2]), m[3].max(m[4]).max(m[5]));
     [split(free), split(held)]
 }
@@ -283,6 +271,18 @@ fn scaled_norm(r: &[f64], constrained: &[bool], (tf, tm): (f64, f64)) -> f64 {
         let term = (v / t[k]).powi(2);
         sum += if c { 0.0 } else { term };
     };
+    for_each_dof(r, constrained, &mut add);
+    if sum.is_finite() {
+        sum.sqrt()
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// Calls `f(k, rᵢ, heldᵢ)` for every DOF i in order, k = i mod 6 its component (node by
+/// node: no division per DOF).
+#[inline(always)]
+fn for_each_dof(r: &[f64], constrained: &[bool], f: &mut impl FnMut(usize, f64, bool)) {
     let (rn, cn) = (
         r.chunks_exact(DOF_PER_NODE),
         constrained.chunks_exact(DOF_PER_NODE),
@@ -290,16 +290,11 @@ fn scaled_norm(r: &[f64], constrained: &[bool], (tf, tm): (f64, f64)) -> f64 {
     let (rr, cr) = (rn.remainder(), cn.remainder());
     for (node, c) in rn.zip(cn) {
         for k in 0..DOF_PER_NODE {
-            add(k, node[k], c[k]);
+            f(k, node[k], c[k]);
         }
     }
     for (k, (&v, &c)) in rr.iter().zip(cr).enumerate() {
-        add(k, v, c);
-    }
-    if sum.is_finite() {
-        sum.sqrt()
-    } else {
-        f64::INFINITY
+        f(k, v, c);
     }
 }
 
