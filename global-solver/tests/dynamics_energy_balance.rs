@@ -14,7 +14,7 @@
 
 mod dynamics_common;
 
-use dynamics_common::{model, resolved, run_dynamics, statics, Recorder};
+use dynamics_common::{model, pendulum_model, resolved, run_dynamics, statics, Recorder};
 use global_solver::dynamics::{
     dynamic_problem, loop_settings, run, strain_energy_j, DynamicProblem, EnergyBalance, Scheme,
     StepView,
@@ -31,21 +31,14 @@ const AVERAGE_ACCELERATION: Scheme = Scheme::Newmark {
 
 #[test]
 fn free_pendulum_only_exchanges_energy() {
-    let m = model(json!({
-        "environment": {"water_density_kg_per_m3": 0.0},
-        "line_types": [{"name": "rod", "mass_kg_per_m": M, "outer_diameter_m": 0.05,
-            "ea_n": 1.0e7, "gj_nm2": 1.0e4, "bending": {"linear": {"ei_nm2": 1.0e4}}}],
-        "lines": [{"name": "pendulum",
-            "end_a": {"position_m": [0.0, 0.0, 0.0], "condition": "fixed"},
-            "end_b": {"position_m": [L, 0.0, 0.0], "condition": "free"},
-            "sections": [{"line_type": "rod", "length_m": L, "segment_length_m": L / 40.0}]}],
-        "stages": [{"name": "weightless", "increments": 1, "weight_factor": 0.0}],
-        "solver": {"force_tolerance_n": 1e-5, "displacement_tolerance_m": 1e-10,
-                   "rotation_tolerance_rad": 1e-10},
-        "dynamics": {"duration_s": 6.0, "time_step_s": 0.01, "scheme": "newmark",
-                     "solver": {"force_tolerance_n": 1e-6, "displacement_tolerance_m": 1e-11,
-                                "rotation_tolerance_rad": 1e-11}}
-    }));
+    let m = pendulum_model(
+        L,
+        M,
+        1e-10,
+        json!({"duration_s": 6.0, "time_step_s": 0.01, "scheme": "newmark",
+               "solver": {"force_tolerance_n": 1e-6, "displacement_tolerance_m": 1e-11,
+                          "rotation_tolerance_rad": 1e-11}}),
+    );
     let st = statics(&m);
     let config = st.stages[0].configuration.clone();
     let a = resolved(&m);

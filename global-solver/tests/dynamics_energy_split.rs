@@ -15,7 +15,7 @@
 
 mod dynamics_common;
 
-use dynamics_common::{model, resolved, run_dynamics, statics, Recorder};
+use dynamics_common::{model, pendulum_model, resolved, run_dynamics, statics, Recorder};
 use global_solver::dynamics::{dynamic_problem, loop_settings};
 use global_solver::dynamics::{run, DynamicProblem, Scheme, StepView};
 use global_solver::dynamics::{EnergyBalance, EnergySummary};
@@ -34,21 +34,16 @@ fn print(label: &str, e: &EnergySummary) {
 #[test]
 fn gravity_work_is_the_drop_of_the_centre_of_mass() {
     let (l, mass, g) = (10.0, 10.0, 9.80665);
-    let m = model(json!({
-        "environment": {"water_density_kg_per_m3": 0.0, "gravity_m_per_s2": g},
-        "line_types": [{"name": "rod", "mass_kg_per_m": mass, "outer_diameter_m": 0.05,
-            "ea_n": 1.0e7, "gj_nm2": 1.0e4, "bending": {"linear": {"ei_nm2": 1.0e4}}}],
-        "lines": [{"name": "pendulum",
-            "end_a": {"position_m": [0.0, 0.0, 0.0], "condition": "fixed"},
-            "end_b": {"position_m": [l, 0.0, 0.0], "condition": "free"},
-            "sections": [{"line_type": "rod", "length_m": l, "segment_length_m": l / 40.0}]}],
-        "stages": [{"name": "weightless", "increments": 1, "weight_factor": 0.0}],
-        "solver": {"force_tolerance_n": 1e-5, "displacement_tolerance_m": 1e-10,
-                   "rotation_tolerance_rad": 1e-10},
-        "dynamics": {"duration_s": 3.0, "time_step_s": 0.01, "scheme": "newmark",
-                     "solver": {"force_tolerance_n": 1e-6, "displacement_tolerance_m": 1e-11,
-                                "rotation_tolerance_rad": 1e-11}}
-    }));
+    // g is the default (standard) gravity of the model.
+    let m = pendulum_model(
+        l,
+        mass,
+        1e-10,
+        json!({"duration_s": 3.0, "time_step_s": 0.01, "scheme": "newmark",
+               "solver": {"force_tolerance_n": 1e-6, "displacement_tolerance_m": 1e-11,
+                          "rotation_tolerance_rad": 1e-11}}),
+    );
+    assert_eq!(m.environment.gravity_m_per_s2, g);
     let st = statics(&m);
     let config = st.stages[0].configuration.clone();
     let a = resolved(&m);

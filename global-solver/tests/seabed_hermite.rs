@@ -239,79 +239,8 @@ fn peak_penetration_near_touchdown_is_right_on_a_1_m_mesh() {
 
 /// The whole-line assembly with Hermite contact and friction, 6 DOFs per node.
 mod line_level {
-    use global_solver::element::exp_map;
-    use global_solver::seabed::{
-        assemble_line_seabed, ContactElement, FrictionAnchor, FrictionParams, NodeDofs, Seabed,
-        SeabedAssembly, SeabedLoad, SeabedScratch, SeabedSurface,
-    };
-    use nalgebra::{DMatrix, DVector, Matrix3, Vector3};
-
-    const NODES: usize = 7;
-
-    struct Dense {
-        force: DVector<f64>,
-        jac: DMatrix<f64>,
-        committed: Vec<FrictionAnchor>,
-        trial: Vec<FrictionAnchor>,
-    }
-
-    fn at(node: usize, d: NodeDofs) -> usize {
-        6 * node + if d == NodeDofs::Rotation { 3 } else { 0 }
-    }
-
-    impl SeabedAssembly for Dense {
-        fn add_load(&mut self, node: usize, d: NodeDofs, f: &Vector3<f64>) {
-            for k in 0..3 {
-                self.force[at(node, d) + k] += f[k];
-            }
-        }
-        fn add_load_derivative(
-            &mut self,
-            r: (usize, NodeDofs),
-            c: (usize, NodeDofs),
-            b: &Matrix3<f64>,
-        ) {
-            let (r, c) = (at(r.0, r.1), at(c.0, c.1));
-            for i in 0..3 {
-                for j in 0..3 {
-                    self.jac[(r + i, c + j)] += b[(i, j)];
-                }
-            }
-        }
-        fn committed_anchor(&self, node: usize) -> FrictionAnchor {
-            self.committed[node]
-        }
-        fn set_trial_anchor(&mut self, node: usize, a: FrictionAnchor) {
-            self.trial[node] = a;
-        }
-    }
-
-    /// Forces at the state `q` (6 per node: position, then rotation vector applied on the
-    /// left to the base tangents `t0`).
-    fn evaluate(
-        seabed: &Seabed,
-        load: &SeabedLoad,
-        q: &DVector<f64>,
-        t0: &[Vector3<f64>],
-        committed: &[FrictionAnchor],
-    ) -> Dense {
-        let v = |i: usize| Vector3::new(q[i], q[i + 1], q[i + 2]);
-        let positions: Vec<Vector3<f64>> = (0..NODES).map(|n| v(6 * n)).collect();
-        let tangents: Vec<Vector3<f64>> =
-            (0..NODES).map(|n| exp_map(&v(6 * n + 3)) * t0[n]).collect();
-        let mut out = Dense {
-            force: DVector::zeros(6 * NODES),
-            jac: DMatrix::zeros(6 * NODES, 6 * NODES),
-            committed: committed.to_vec(),
-            trial: vec![FrictionAnchor::default(); NODES],
-        };
-        let mut scratch = SeabedScratch::new(NODES, NODES - 1);
-        let elements = (0..NODES - 1).map(|e| -> ContactElement {
-            load.element([e, e + 1], 0.3, [tangents[e], tangents[e + 1]])
-        });
-        assemble_line_seabed(seabed, load, &positions, elements, &mut scratch, &mut out);
-        out
-    }
+    use super::seabed_common::line_tangent::{evaluate, finite_difference_jacobian, wavy_line};
+    use global_solver::seabed::{FrictionParams, Seabed, SeabedLoad};
 
     #[test]
     fn line_tangent_with_hermite_contact_and_friction_matches_finite_differences() {
@@ -327,43 +256,9 @@ mod line_level {
             }),
         );
         load.contact_at = global_solver::seabed::ContactAt::OuterSurface;
-        let n = seabed.normal_at(0.0, 0.0);
-        let mut q = DVector::zeros(6 * NODES);
-        let mut t0 = Vec::new();
-        let mut committed = vec![FrictionAnchor::default(); NODES];
-        for (i, anchor) in committed.iter_mut().enumerate() {
-            let (x, y) = (2.0 * i as f64, 0.4 * (0.9 * i as f64).sin());
-            let depth = if i < 5 {
-                0.02 + 0.05 * ((i as f64) * 1.3).cos().abs()
-            } else {
-                -0.1 * (i - 4) as f64
-            };
-            let p = Vector3::new(x, y, seabed.height_at(x, y)) + (0.15 - depth) * n;
-            q.rows_mut(6 * i, 3).copy_from(&p);
-            t0.push(Vector3::new(1.0, 0.2 * (i as f64).cos(), 0.1 * (i as f64 - 3.0)).normalize());
-            let offset = match i {
-                0..=1 => 0.01,
-                2..=3 => 0.05,
-                _ => continue,
-            };
-            let dir = Vector3::new((i as f64).cos(), (i as f64).sin(), 0.3);
-            let in_plane = (dir - n * n.dot(&dir)).normalize();
-            *anchor = FrictionAnchor {
-                anchor_m: Some(p - offset * in_plane),
-            };
-        }
+        let (q, t0, committed) = wavy_line(&seabed, [0.01, 0.05]);
         let base = evaluate(&seabed, &load, &q, &t0, &committed);
-        let h = 1e-7;
-        let mut fd = DMatrix::zeros(6 * NODES, 6 * NODES);
-        for j in 0..6 * NODES {
-            let (mut qp, mut qm) = (q.clone(), q.clone());
-            qp[j] += h;
-            qm[j] -= h;
-            let col = (evaluate(&seabed, &load, &qp, &t0, &committed).force
-                - evaluate(&seabed, &load, &qm, &t0, &committed).force)
-                / (2.0 * h);
-            fd.set_column(j, &col);
-        }
+        let fd = finite_difference_jacobian(&seabed, &load, &q, &t0, &committed, 1e-7);
         let err = (&base.jac - &fd).amax() / base.jac.amax();
         println!("line seabed tangent (Hermite, friction, 6 DOF/node): relative error {err:.2e}");
         assert!(err < 1e-6, "{err}");

@@ -22,6 +22,33 @@ impl<F: FnMut(&DynamicProblem<'_>, &StepView<'_>)> StepObserver for Recorder<F> 
     }
 }
 
+/// The flexible pendulum of the energy tests: a rod (D 0.05 m, EA 1e7 N, EI = GJ = 1e4 N·m²)
+/// of `length_m` and `mass_kg_per_m` in air, fixed at the origin and lying along +x, free at
+/// its tip, 40 elements; statics weightless (one stage), so the dynamics can release it under
+/// gravity. `statics_tolerance` (m and rad) sets the static solve's correction tolerances;
+/// `dynamics` is the model's `dynamics` block.
+pub fn pendulum_model(
+    length_m: f64,
+    mass_kg_per_m: f64,
+    statics_tolerance: f64,
+    dynamics: serde_json::Value,
+) -> Model {
+    model(serde_json::json!({
+        "environment": {"water_density_kg_per_m3": 0.0},
+        "line_types": [{"name": "rod", "mass_kg_per_m": mass_kg_per_m, "outer_diameter_m": 0.05,
+            "ea_n": 1.0e7, "gj_nm2": 1.0e4, "bending": {"linear": {"ei_nm2": 1.0e4}}}],
+        "lines": [{"name": "pendulum",
+            "end_a": {"position_m": [0.0, 0.0, 0.0], "condition": "fixed"},
+            "end_b": {"position_m": [length_m, 0.0, 0.0], "condition": "free"},
+            "sections": [{"line_type": "rod", "length_m": length_m,
+                "segment_length_m": length_m / 40.0}]}],
+        "stages": [{"name": "weightless", "increments": 1, "weight_factor": 0.0}],
+        "solver": {"force_tolerance_n": 1e-5, "displacement_tolerance_m": statics_tolerance,
+                   "rotation_tolerance_rad": statics_tolerance},
+        "dynamics": dynamics
+    }))
+}
+
 /// A model from JSON (panics on a bad model: the tests' models are fixed).
 pub fn model(v: serde_json::Value) -> Model {
     let m: Model = serde_json::from_value(v).expect("test model parses");

@@ -1,6 +1,8 @@
 //! Helpers of the end-to-end seabed tests: model construction and result extraction.
 #![allow(dead_code)] // shared by several test binaries, each of which uses only some helpers
 
+pub mod line_tangent;
+
 use global_solver::input::Model;
 use global_solver::statics::{run_statics, StaticsOutcome};
 
