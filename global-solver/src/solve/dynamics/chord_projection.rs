@@ -43,14 +43,36 @@ pub(crate) struct Chords<'x> {
     pub inverse_mass: &'x [f64],
 }
 
+/// Work space of [`project`] (sized on use; kept by the caller across steps).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct ProjectionScratch {
+    predicted: Vec<Vector3<f64>>,
+    unit: Vec<Vector3<f64>>,
+    diag: Vec<f64>,
+    upper: Vec<f64>,
+    rhs: Vec<f64>,
+}
+
 /// Move `positions` towards the chord lengths of `chords` (see the module documentation).
-pub(crate) fn project(positions: &mut [Vector3<f64>], chords: &Chords<'_>) {
+pub(crate) fn project(
+    positions: &mut [Vector3<f64>],
+    chords: &Chords<'_>,
+    scratch: &mut ProjectionScratch,
+) {
     let n = chords.elements.len();
-    let predicted = positions.to_vec();
-    let mut unit = vec![Vector3::zeros(); n];
-    let mut diag = vec![0.0; n];
-    let mut upper = vec![0.0; n];
-    let mut rhs = vec![0.0; n];
+    let ProjectionScratch {
+        predicted,
+        unit,
+        diag,
+        upper,
+        rhs,
+    } = scratch;
+    predicted.clear();
+    predicted.extend_from_slice(positions);
+    unit.resize(n, Vector3::zeros());
+    diag.resize(n, 0.0);
+    upper.resize(n, 0.0);
+    rhs.resize(n, 0.0);
     for _ in 0..ITERATIONS {
         // Linearised at the current x = x_p + Δ: (G·W·Gᵀ + K⁻¹)·λ = g(x) − G·Δ, and the new
         // x = x_p − W·Gᵀ·λ (the mass term stays anchored at the prediction x_p).
@@ -71,8 +93,8 @@ pub(crate) fn project(positions: &mut [Vector3<f64>], chords: &Chords<'_>) {
                 0.0
             };
         }
-        solve_tridiagonal(&diag, &mut upper, &mut rhs);
-        positions.copy_from_slice(&predicted);
+        solve_tridiagonal(diag, upper, rhs);
+        positions.copy_from_slice(predicted);
         for (e, &[a, b]) in chords.elements.iter().enumerate() {
             let f = unit[e] * rhs[e];
             positions[a] += f * chords.inverse_mass[a];
@@ -146,7 +168,7 @@ mod tests {
             compliance_m_per_n: &[0.0, 0.0],
             inverse_mass: &[0.0, 1.0, 0.0],
         };
-        project(&mut x, &chords);
+        project(&mut x, &chords, &mut ProjectionScratch::default());
         for [a, b] in [[0, 1], [1, 2]] {
             let l = (x[b] - x[a]).norm();
             assert!((l - 1.0).abs() < 1e-12, "chord {a}-{b}: {l}");
@@ -175,7 +197,7 @@ mod tests {
             compliance_m_per_n: &vec![1e-9; n],
             inverse_mass: &inverse_mass,
         };
-        project(&mut x, &chords);
+        project(&mut x, &chords, &mut ProjectionScratch::default());
         for (p, q) in x.iter().zip(&before) {
             assert!((p - q).norm() < 1e-12, "{p:?} moved from {q:?}");
         }
@@ -196,7 +218,7 @@ mod tests {
             compliance_m_per_n: &[c],
             inverse_mass: &[0.0, w],
         };
-        project(&mut x, &chords);
+        project(&mut x, &chords, &mut ProjectionScratch::default());
         let moved = 1.0 + g - x[1].x;
         let expected = g * w / (w + c);
         assert!((moved - expected).abs() < 1e-12, "{moved} vs {expected}");

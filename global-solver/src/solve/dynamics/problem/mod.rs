@@ -316,6 +316,21 @@ struct Work {
     /// Time (s) and acceleration of the converged state before the step's start (the
     /// jerk of [`Predictor::ExtrapolatedAcceleration`]).
     previous: Option<(f64, Vec<f64>)>,
+    /// The predictor's chord-length correction: its per-run data and buffers.
+    chords: ChordWork,
+}
+
+/// What the chord-length correction ([`super::chord_projection`]) needs: the bending
+/// stiffness Σ12·EI/l³ each node moves against and the element node pairs (fixed over the
+/// run, computed on first use), and the per-step weights, targets and compliances.
+#[derive(Debug, Clone, Default)]
+struct ChordWork {
+    node_bending_stiffness: Vec<f64>,
+    elements: Vec<[usize; 2]>,
+    inverse_mass: Vec<f64>,
+    target_m: Vec<f64>,
+    compliance_m_per_n: Vec<f64>,
+    scratch: super::chord_projection::ProjectionScratch,
 }
 
 impl<'a> DynamicProblem<'a> {

@@ -105,61 +105,66 @@ impl DynamicProblem<'_> {
     /// hysteretic pipe, a bend stiffener's short elements) the correction would only trade
     /// axial force for bending moment. A node with a held or prescribed translation stays;
     /// the rotations keep their prediction.
-    fn correct_chord_lengths(&self, start: &StepState, config: &mut Configuration, t1: f64) {
+    fn correct_chord_lengths(&mut self, start: &StepState, config: &mut Configuration, t1: f64) {
         let c = self.coefficients;
         let c_m = c.mass_factor(self.step.dt) / c.stiffness_factor();
         let line = self.statics.line;
-        let mut stiffness = vec![0.0; line.node_count()];
-        for (el, me) in line.elements.iter().zip(&line.mesh.elements) {
-            let l = el.local.length_m;
-            let k = if el.local.stiffener.is_some() {
-                f64::INFINITY
-            } else {
-                12.0 * el.local.law.initial_stiffness_nm2() / (l * l * l)
-            };
-            for n in me.nodes {
-                stiffness[n] += k;
-            }
-        }
-        let inverse_mass: Vec<f64> = stiffness
-            .iter()
-            .enumerate()
-            .map(|(node, &k)| {
-                let o = DOF_PER_NODE * node;
-                let m = c_m * self.mass[node].translational.trace() / 3.0 + k;
-                let free = self.end_motion(node, t1).is_none()
-                    && (0..3).all(|k| !self.statics.constrained[o + k]);
-                if free && m > 0.0 && m.is_finite() {
-                    1.0 / m
+        let mut w = std::mem::take(&mut self.work.chords);
+        if w.node_bending_stiffness.len() != line.node_count() {
+            w.node_bending_stiffness = vec![0.0; line.node_count()];
+            for (el, me) in line.elements.iter().zip(&line.mesh.elements) {
+                let l = el.local.length_m;
+                let k = if el.local.stiffener.is_some() {
+                    f64::INFINITY
                 } else {
-                    0.0
+                    12.0 * el.local.law.initial_stiffness_nm2() / (l * l * l)
+                };
+                for n in me.nodes {
+                    w.node_bending_stiffness[n] += k;
                 }
-            })
-            .collect();
-        let elements: Vec<[usize; 2]> = line.mesh.elements.iter().map(|e| e.nodes).collect();
-        let target_m: Vec<f64> = elements
-            .iter()
-            .map(|&[a, b]| (start.config.positions[b] - start.config.positions[a]).norm())
-            .collect();
-        let compliance_m_per_n: Vec<f64> = line
-            .elements
-            .iter()
-            .zip(&target_m)
-            .map(|(el, l)| {
+            }
+            w.elements = line.mesh.elements.iter().map(|e| e.nodes).collect();
+        }
+        w.inverse_mass.clear();
+        w.inverse_mass.extend(
+            w.node_bending_stiffness
+                .iter()
+                .enumerate()
+                .map(|(node, &k)| {
+                    let o = DOF_PER_NODE * node;
+                    let m = c_m * self.mass[node].translational.trace() / 3.0 + k;
+                    let free = self.end_motion(node, t1).is_none()
+                        && (0..3).all(|k| !self.statics.constrained[o + k]);
+                    if free && m > 0.0 && m.is_finite() {
+                        1.0 / m
+                    } else {
+                        0.0
+                    }
+                }),
+        );
+        w.target_m.clear();
+        w.target_m.extend(
+            w.elements
+                .iter()
+                .map(|&[a, b]| (start.config.positions[b] - start.config.positions[a]).norm()),
+        );
+        w.compliance_m_per_n.clear();
+        w.compliance_m_per_n
+            .extend(line.elements.iter().zip(&w.target_m).map(|(el, l)| {
                 if el.local.ea_n > 0.0 {
                     l / el.local.ea_n
                 } else {
                     f64::INFINITY
                 }
-            })
-            .collect();
+            }));
         let chords = chord_projection::Chords {
-            elements: &elements,
-            target_m: &target_m,
-            compliance_m_per_n: &compliance_m_per_n,
-            inverse_mass: &inverse_mass,
+            elements: &w.elements,
+            target_m: &w.target_m,
+            compliance_m_per_n: &w.compliance_m_per_n,
+            inverse_mass: &w.inverse_mass,
         };
-        chord_projection::project(&mut config.positions, &chords);
+        chord_projection::project(&mut config.positions, &chords, &mut w.scratch);
+        self.work.chords = w;
     }
 
     /// The converged end-of-step state (call after Newton converged at `config`; commits
