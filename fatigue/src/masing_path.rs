@@ -18,6 +18,9 @@
 
 use riser_shared::hysteresis::TensionBracket;
 
+mod lanes;
+pub(crate) use lanes::{advance_lanes, Lane, LANES};
+
 /// A piecewise-linear backbone g(u), u ≥ 0, through (0, 0); the last slope continues.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointBackbone {

@@ -12,7 +12,7 @@
 //! [`PointStressModel::step_in_bracket`] and every cycle reaches the sums in the same order,
 //! so the damage is bit-identical to the step-by-step evaluation.
 
-use crate::masing_path::{bracket_runs, BracketRun, MasingPath};
+use crate::masing_path::{bracket_runs, BracketRun, MasingPath, LANES};
 use crate::miner::DamageRule;
 use crate::rainflow::{Cycle, Rainflow};
 use crate::record::FatigueRecord;
@@ -69,10 +69,9 @@ impl SharedBlock {
 /// the end of the block, so that no run ends in a scalar remainder loop.
 const PAD: usize = 3;
 
-/// A point's own per-step arrays of a block: its driving curvature, its friction stress,
-/// and the stress at each of its four corners.
+/// A point's own per-step arrays of a block: its friction stress and the stress at each of
+/// its four corners.
 struct PointBlock {
-    driving: Vec<f64>,
     friction: Vec<f64>,
     corners: [Vec<f64>; 4],
 }
@@ -165,8 +164,9 @@ fn run_points_in_blocks(
         w: Vec::with_capacity(BLOCK),
         runs: Vec::new(),
     };
+    let mut driving = Vec::with_capacity(BLOCK);
+    let mut friction: [Vec<f64>; LANES] = std::array::from_fn(|_| Vec::with_capacity(BLOCK + PAD));
     let mut own = PointBlock {
-        driving: Vec::with_capacity(BLOCK),
         friction: Vec::with_capacity(BLOCK),
         corners: std::array::from_fn(|_| Vec::with_capacity(BLOCK)),
     };
@@ -183,29 +183,36 @@ fn run_points_in_blocks(
         let end = (start + BLOCK).min(steps);
         let br = &brackets[start..end];
         shared.fill(first, br, &k1[start..end], &k2[start..end]);
-        for (&(p, mirror), path) in pairs.iter().zip(paths.iter_mut()) {
-            let m = &models[p];
+        // The pairs LANES at a time: their Masing paths in lock-step, then each pair's
+        // points counted in order (the order of the cycles is that of one pair at a time).
+        for (group, group_paths) in pairs.chunks(LANES).zip(paths.chunks_mut(LANES)) {
             let n = shared.n;
-            m.friction_slice(
-                path,
+            PointStressModel::friction_lanes(
+                std::array::from_fn(|l| group.get(l).map(|&(p, _)| &models[p])),
+                group_paths,
                 (br, &shared.runs),
                 (&shared.k1[..n], &shared.k2[..n]),
-                &mut own.driving,
-                &mut own.friction,
+                &mut driving,
+                &mut friction,
             );
-            own.friction.resize(n + PAD, 0.0);
-            count_block(m, &shared, &mut own, 1.0, &mut counters[p], |c, cy| {
-                sink(p, c, cy, &mut totals[p])
-            });
-            if let Some(q) = mirror {
-                count_block(
-                    &models[q],
-                    &shared,
-                    &mut own,
-                    -1.0,
-                    &mut counters[q],
-                    |c, cy| sink(q, c, cy, &mut totals[q]),
-                );
+            for (&(p, mirror), lane_friction) in group.iter().zip(friction.iter_mut()) {
+                // The lane's friction block becomes the point block's (swapped, not copied).
+                std::mem::swap(&mut own.friction, lane_friction);
+                own.friction.resize(n + PAD, 0.0);
+                count_block(&models[p], &shared, &mut own, 1.0, &mut counters[p], |c, cy| {
+                    sink(p, c, cy, &mut totals[p])
+                });
+                if let Some(q) = mirror {
+                    count_block(
+                        &models[q],
+                        &shared,
+                        &mut own,
+                        -1.0,
+                        &mut counters[q],
+                        |c, cy| sink(q, c, cy, &mut totals[q]),
+                    );
+                }
+                std::mem::swap(&mut own.friction, lane_friction);
             }
         }
     }

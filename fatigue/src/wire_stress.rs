@@ -37,7 +37,7 @@
 //! friction stress over a kinematic state ([`crate::masing_path`] explains why this agrees
 //! with the bending law).
 
-use crate::masing_path::{BracketRun, MasingPath, PointBackbone};
+use crate::masing_path::{advance_lanes, BracketRun, Lane, MasingPath, PointBackbone, LANES};
 use riser_shared::hysteresis::TensionBracket;
 use riser_shared::wire_stress_table::{ArmourKind, LayerStress, WireStressTable};
 
@@ -302,27 +302,49 @@ impl PointStressModel {
         path.advance(&self.backbones, self.driving_curvature(curvature), t)
     }
 
-    /// [`Self::friction`] over a block of steps (brackets `ts`, whose runs of one bracket are
-    /// `runs`, curvatures `k1`, `k2`): the friction stresses into `out`, bit for bit the
-    /// same; `driving` is scratch space for the driving curvatures.
+    /// [`Self::friction`] of up to [`LANES`] points over a block of steps, their Masing paths
+    /// advanced in lock-step ([`advance_lanes`]): `points[l]` (`None`: an idle lane) with its
+    /// path the next of `paths` (one per point, in order), at the brackets `ts`, whose runs of
+    /// one bracket are `runs`, and curvatures `k1`, `k2`; point l's friction stresses into
+    /// `out[l]`, bit for bit those of [`Self::friction`] step by step. `driving` is scratch
+    /// space, lane by lane: the driving curvatures ([`Self::driving_curvature`]; 0 in an
+    /// idle lane), then the friction stresses.
     #[inline(always)]
-    pub(crate) fn friction_slice(
-        &self,
-        path: &mut MasingPath,
+    pub(crate) fn friction_lanes(
+        points: [Option<&PointStressModel>; LANES],
+        paths: &mut [MasingPath],
         (ts, runs): (&[TensionBracket], &[BracketRun]),
         (k1, k2): (&[f64], &[f64]),
-        driving: &mut Vec<f64>,
-        out: &mut Vec<f64>,
+        driving: &mut Vec<[f64; LANES]>,
+        out: &mut [Vec<f64>; LANES],
     ) {
-        driving.clear();
-        driving.extend(
-            k1.iter()
-                .zip(k2)
-                .map(|(&a1, &a2)| self.driving_curvature([a1, a2])),
+        let (cos_phi, sin_phi) = (
+            points.map(|m| m.map_or(0.0, |m| m.cos_phi)),
+            points.map(|m| m.map_or(0.0, |m| m.sin_phi)),
         );
-        // Every entry is written by advance_runs: only the length is set (no zero fill).
-        out.resize(driving.len(), 0.0);
-        path.advance_runs(&self.backbones, driving, ts, runs, out);
+        driving.clear();
+        driving.extend(k1.iter().zip(k2).map(|(&a1, &a2)| {
+            let mut x = [0.0; LANES];
+            for l in 0..LANES {
+                // driving_curvature's expression, lane by lane.
+                x[l] = a1 * cos_phi[l] + a2 * sin_phi[l];
+            }
+            x
+        }));
+        let mut paths = paths.iter_mut();
+        let mut lanes = points.map(|m| {
+            m.and_then(|m| {
+                paths.next().map(|path| Lane {
+                    path,
+                    backbones: &m.backbones,
+                })
+            })
+        });
+        advance_lanes(&mut lanes, driving, ts, runs);
+        for (l, out) in out.iter_mut().enumerate().filter(|(l, _)| points[*l].is_some()) {
+            out.clear();
+            out.extend(driving.iter().map(|s| s[l]));
+        }
     }
 
     /// The four corner stresses from the friction stress: + mean stress ± local bending.

@@ -1,0 +1,444 @@
+//! Four Masing paths advanced in lock-step, one per lane of a `[f64; LANES]` (4 doubles: one
+//! AVX2 vector), over steps they share (the tension brackets and their runs), each with its
+//! own driving curvature, backbones and memory.
+//!
+//! Along a branch every lane's step is [`MasingPath::along_branch`]'s: the tests of
+//! [`MasingPath::advance`] (reversal, loop closing, the first move) and "u left the held
+//! segment", and the stress start + scale·odd(intercept + slope·|u|), mixed in tension by
+//! `t.mix(lo, hi)`. Written as element-wise operations over plain lane arrays (structure of
+//! arrays), which the compiler turns into vector code; vectorisation never fuses or reorders
+//! a lane's operations, so each lane is bit for bit the scalar path. A step where any lane
+//! has an event is then finished lane by lane by the scalar code ([`lane_events`]):
+//! [`MasingPath::advance`] for a memory event, [`HeldSegment::value`] for a segment change.
+//! A lane with no path (a group of fewer than [`LANES`] points) is idle: a fixed state that
+//! never has an event and whose output is not used.
+
+use super::{BracketRun, HeldSegment, MasingPath, PointBackbone};
+use riser_shared::hysteresis::TensionBracket;
+
+/// Paths per lock-step group.
+pub(crate) const LANES: usize = 4;
+
+/// The sign bit of an f64.
+const SIGN: u64 = 1 << 63;
+
+/// One lane of a group: a point's Masing path and the backbones it is evaluated on.
+pub(crate) struct Lane<'a> {
+    pub path: &'a mut MasingPath,
+    pub backbones: &'a [PointBackbone],
+}
+
+/// The held segment of one backbone case per lane (see [`HeldSegment`]).
+#[derive(Debug, Clone, Copy)]
+struct HeldLanes {
+    index: [usize; LANES],
+    from: [f64; LANES],
+    to: [f64; LANES],
+    intercept: [f64; LANES],
+    slope: [f64; LANES],
+}
+
+impl HeldLanes {
+    /// Lane `l`'s segment by value.
+    #[inline(always)]
+    fn get(&self, l: usize) -> HeldSegment {
+        HeldSegment {
+            index: self.index[l],
+            from: self.from[l],
+            to: self.to[l],
+            intercept: self.intercept[l],
+            slope: self.slope[l],
+        }
+    }
+
+    #[inline(always)]
+    fn set(&mut self, l: usize, s: HeldSegment) {
+        self.index[l] = s.index;
+        self.from[l] = s.from;
+        self.to[l] = s.to;
+        self.intercept[l] = s.intercept;
+        self.slope[l] = s.slope;
+    }
+}
+
+/// What [`MasingPath::along_branch`] holds in registers, per lane, over one run of one
+/// tension bracket.
+#[derive(Debug, Clone, Copy)]
+struct LaneState {
+    direction: [f64; LANES],
+    /// The path's closing point ([`MasingPath::closes_at`]), 0 before its first move.
+    closes_at: [f64; LANES],
+    branch_x: [f64; LANES],
+    inverse_scale: [f64; LANES],
+    scale: [f64; LANES],
+    start_lo: [f64; LANES],
+    start_hi: [f64; LANES],
+    previous: [f64; LANES],
+    lo: HeldLanes,
+    hi: HeldLanes,
+}
+
+/// The idle lane's segment: all of u, zero stress; never left by a number.
+const IDLE_SEGMENT: HeldSegment = HeldSegment {
+    index: 0,
+    from: f64::NEG_INFINITY,
+    to: f64::INFINITY,
+    intercept: 0.0,
+    slope: 0.0,
+};
+
+impl LaneState {
+    /// The state of every lane at the start of `run`.
+    fn load(lanes: &[Option<Lane<'_>>; LANES], run: &BracketRun) -> Self {
+        let held = HeldLanes {
+            index: [0; LANES],
+            from: [0.0; LANES],
+            to: [0.0; LANES],
+            intercept: [0.0; LANES],
+            slope: [0.0; LANES],
+        };
+        let mut st = LaneState {
+            direction: [0.0; LANES],
+            closes_at: [0.0; LANES],
+            branch_x: [0.0; LANES],
+            inverse_scale: [0.0; LANES],
+            scale: [0.0; LANES],
+            start_lo: [0.0; LANES],
+            start_hi: [0.0; LANES],
+            previous: [0.0; LANES],
+            lo: held,
+            hi: held,
+        };
+        for (l, lane) in lanes.iter().enumerate() {
+            st.load_lane(l, lane.as_ref(), run);
+        }
+        st
+    }
+
+    /// Lane `l` from its path (or the idle state: a branch from 0 at scale 1 with a
+    /// direction set and no closing point, x always 0, on [`IDLE_SEGMENT`]).
+    fn load_lane(&mut self, l: usize, lane: Option<&Lane<'_>>, run: &BracketRun) {
+        let Some(Lane { path: p, backbones }) = lane else {
+            self.direction[l] = 1.0;
+            self.closes_at[l] = f64::NAN;
+            self.branch_x[l] = 0.0;
+            self.inverse_scale[l] = 1.0;
+            self.scale[l] = 1.0;
+            self.start_lo[l] = 0.0;
+            self.start_hi[l] = 0.0;
+            self.previous[l] = 0.0;
+            self.lo.set(l, IDLE_SEGMENT);
+            self.hi.set(l, IDLE_SEGMENT);
+            return;
+        };
+        self.direction[l] = p.direction;
+        // Before the first move 0, so that the closing test is 0·(x − 0) ≥ 0 (any finite x):
+        // along_run flags every move then (see `closing`).
+        self.closes_at[l] = if p.direction == 0.0 { 0.0 } else { p.closes_at };
+        self.branch_x[l] = p.branch_x;
+        self.inverse_scale[l] = p.inverse_scale;
+        self.scale[l] = p.branch_scale;
+        self.start_lo[l] = p.branch_stress[run.lo];
+        self.start_hi[l] = p.branch_stress[run.hi];
+        self.previous[l] = p.previous_x;
+        self.lo.set(l, backbones[run.lo].held(p.segment[run.lo]));
+        self.hi.set(l, backbones[run.hi].held(p.segment[run.hi]));
+    }
+
+    /// Lane `l`'s moving parts back into its path (as [`MasingPath::along_branch`] leaves
+    /// them: hi first, so that when `run.hi == run.lo` the evaluated `lo` is the one kept).
+    #[inline(always)]
+    fn store_lane(&self, l: usize, path: &mut MasingPath, run: &BracketRun) {
+        path.segment[run.hi] = self.hi.index[l];
+        path.segment[run.lo] = self.lo.index[l];
+        path.previous_x = self.previous[l];
+    }
+
+    /// [`MasingPath::advance`]'s memory tests of lane `l` at `x` (the first move, a
+    /// reversal, a loop closing; a NaN closes_at never closes), as in
+    /// [`MasingPath::along_branch`] plus the first move.
+    #[inline(always)]
+    fn memory_event(&self, l: usize, x: f64) -> bool {
+        let d = x - self.previous[l];
+        let dir = self.direction[l];
+        (d * dir < 0.0) | ((d != 0.0) & ((dir == 0.0) | (dir * (x - self.closes_at[l]) >= 0.0)))
+    }
+}
+
+/// [`MasingPath::advance`] of each lane's path over its driving curvatures at the brackets
+/// `ts`, whose runs of one bracket are `runs` ([`super::bracket_runs`]), in place: on entry
+/// `values[i][lane]` is the lane's driving curvature at step i, on return its friction
+/// stress, the same, bit for bit, as the lane's own [`MasingPath::advance_runs`]. Idle
+/// lanes (`None`) are left with unused values.
+#[inline(always)]
+pub(crate) fn advance_lanes(
+    lanes: &mut [Option<Lane<'_>>; LANES],
+    values: &mut [[f64; LANES]],
+    ts: &[TensionBracket],
+    runs: &[BracketRun],
+) {
+    let n = values.len().min(ts.len());
+    for run in runs {
+        let end = run.end.min(n);
+        if run.start >= end {
+            continue;
+        }
+        let mut st = LaneState::load(lanes, run);
+        let (values, ts) = (&mut values[run.start..end], &ts[run.start..end]);
+        if run.lo == run.hi {
+            along_run::<false>(&mut st, lanes, run, values, ts);
+        } else {
+            along_run::<true>(&mut st, lanes, run, values, ts);
+        }
+        for (l, lane) in lanes.iter_mut().enumerate() {
+            if let Some(lane) = lane {
+                st.store_lane(l, lane.path, run);
+            }
+        }
+    }
+}
+
+/// The lock-step loop over the steps of one run (`MIXED`: its bracket has two cases), the
+/// driving curvatures `values` replaced by the stresses: per step every lane's event tests
+/// and stress in lane arithmetic, then the lanes with an event redone by [`lane_events`].
+#[inline(always)]
+fn along_run<const MIXED: bool>(
+    st: &mut LaneState,
+    lanes: &mut [Option<Lane<'_>>; LANES],
+    run: &BracketRun,
+    values: &mut [[f64; LANES]],
+    ts: &[TensionBracket],
+) {
+    for (value, t) in values.iter_mut().zip(ts) {
+        let x = *value;
+        let (w, v) = (t.w, 1.0 - t.w);
+        let mut s = [0.0; LANES];
+        let mut event = [0u64; LANES];
+        for l in 0..LANES {
+            // The tests as all-ones/zero masks (element-wise bit operations, no branches).
+            // A memory event: memory_event's tests, the first move through `closes_at` = 0.
+            let d = x[l] - st.previous[l];
+            let dir = st.direction[l];
+            let reversal = mask(d * dir < 0.0);
+            let closing = mask(d != 0.0) & mask(dir * (x[l] - st.closes_at[l]) >= 0.0);
+            let u = (x[l] - st.branch_x[l]) * st.inverse_scale[l];
+            let magnitude = u.abs();
+            // odd(v) = if u < 0 { −v } else { v }, as u's sign bit moved onto v: the same for
+            // every u but ±0, which is an event (as is a NaN or infinite u: it lies in no
+            // segment).
+            let sign = u.to_bits() & SIGN;
+            let odd = |v: f64| f64::from_bits(v.to_bits() ^ sign);
+            let in_lo = mask(magnitude >= st.lo.from[l])
+                & mask(magnitude < st.lo.to[l])
+                & mask(u != 0.0);
+            let s_lo =
+                st.start_lo[l] + st.scale[l] * odd(st.lo.intercept[l] + st.lo.slope[l] * magnitude);
+            if MIXED {
+                let in_hi = mask(magnitude >= st.hi.from[l]) & mask(magnitude < st.hi.to[l]);
+                let s_hi = st.start_hi[l]
+                    + st.scale[l] * odd(st.hi.intercept[l] + st.hi.slope[l] * magnitude);
+                // t.mix(s_lo, s_hi).
+                s[l] = v * s_lo + w * s_hi;
+                event[l] = reversal | closing | !(in_lo & in_hi);
+            } else {
+                s[l] = s_lo;
+                event[l] = reversal | closing | !in_lo;
+            }
+        }
+        *value = s;
+        if (event[0] | event[1] | event[2] | event[3]) != 0 {
+            let mask = event
+                .iter()
+                .enumerate()
+                .fold(0, |m, (l, &e)| m | (u32::from(e != 0) << l));
+            lane_events::<MIXED>(st, lanes, run, (x, t), mask, value);
+        }
+        st.previous = x;
+    }
+}
+
+/// All ones if `c`, else zero.
+#[inline(always)]
+fn mask(c: bool) -> u64 {
+    0u64.wrapping_sub(u64::from(c))
+}
+
+/// A step at the driving curvatures `x` and bracket `t` where the lanes of `mask` (bit l:
+/// lane l) have an event, lane by lane: a lane with a memory event (or its first move) is
+/// synchronised into its path and takes [`MasingPath::advance`], then is reloaded; a lane
+/// that only left a held segment takes [`MasingPath::along_branch`]'s step
+/// ([`HeldSegment::value`] moves it). Their stresses replace those in `s`.
+#[cold]
+#[inline(never)]
+fn lane_events<const MIXED: bool>(
+    st: &mut LaneState,
+    lanes: &mut [Option<Lane<'_>>; LANES],
+    run: &BracketRun,
+    (x, t): ([f64; LANES], &TensionBracket),
+    mut mask: u32,
+    s: &mut [f64; LANES],
+) {
+    while mask != 0 {
+        let l = mask.trailing_zeros() as usize;
+        mask &= mask - 1;
+        let Some(lane) = &mut lanes[l] else { continue };
+        let x = x[l];
+        if st.memory_event(l, x) {
+            st.store_lane(l, lane.path, run);
+            s[l] = lane.path.advance(lane.backbones, x, t);
+            st.load_lane(l, Some(lane), run);
+            continue;
+        }
+        let (mut lo, mut hi) = (st.lo.get(l), st.hi.get(l));
+        let u = (x - st.branch_x[l]) * st.inverse_scale[l];
+        let (magnitude, negative) = (u.abs(), u < 0.0);
+        let odd = |v: f64| if negative { -v } else { v };
+        let (g_lo, g_hi) = (&lane.backbones[run.lo], &lane.backbones[run.hi]);
+        let s_lo = st.start_lo[l] + st.scale[l] * odd(lo.value(g_lo, magnitude));
+        s[l] = if MIXED {
+            let s_hi = st.start_hi[l] + st.scale[l] * odd(hi.value(g_hi, magnitude));
+            t.mix(s_lo, s_hi)
+        } else {
+            s_lo
+        };
+        st.lo.set(l, lo);
+        st.hi.set(l, hi);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::bracket_runs;
+    use super::*;
+
+    /// A small LCG in [0, 1).
+    struct Rng(u64);
+    impl Rng {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// Three softening backbones (the cases of a tension family) of point `k`, each with
+    /// many knots so that histories change segments often; different per point, so that a
+    /// lane evaluated on another lane's backbones gives other numbers.
+    fn point_backbones(k: usize) -> Vec<PointBackbone> {
+        let f = 1.0 + 0.07 * k as f64;
+        let x: Vec<f64> = (0..12).map(|i| 0.0015 * f * i as f64).collect();
+        (0..3)
+            .map(|c| {
+                let lim = (1.0 + 0.3 * c as f64) * 40.0e6 * f;
+                let g: Vec<f64> = x
+                    .iter()
+                    .map(|&u| lim * (1.0 - (-u / (0.004 * f)).exp()))
+                    .collect();
+                PointBackbone::new(&x, &g)
+            })
+            .collect()
+    }
+
+    /// A driving-curvature history per point: a random walk with a drifting mean (reversals,
+    /// nested loops closing, excursions back through the virgin curve's range), plateaus
+    /// (repeated samples, zero steps) of point-dependent placement, a leading stretch at 0
+    /// (steps before the first move) and one NaN sample in point 2's history.
+    fn history(k: usize, steps: usize, rng: &mut Rng) -> Vec<f64> {
+        let mut x = 0.0;
+        (0..steps)
+            .map(|i| {
+                if i >= 3 + k && i % (5 + k % 3) != 0 {
+                    x += (rng.next() - 0.5) * 0.004 + 0.002 * (i as f64 * 0.013).sin() - 0.02 * x;
+                }
+                if k == 2 && i == 1234 {
+                    f64::NAN
+                } else {
+                    x
+                }
+            })
+            .collect()
+    }
+
+    /// The lock-step groups give each path's `advance` step by step, bit for bit, and leave
+    /// the same memories, for 1 to 9 paths (full groups, a remainder with idle lanes, one
+    /// path alone): per point its own backbones and history; brackets that change from step
+    /// to step (single-case and mixed runs); fed in blocks of uneven lengths.
+    #[test]
+    fn lock_step_lanes_are_advance_step_by_step() {
+        let tensions = [0.0, 1.0, 2.0];
+        let steps = 6000;
+        let mut rng = Rng(5);
+        let ts: Vec<TensionBracket> = (0..steps)
+            .map(|i| {
+                // Runs of a few steps to a few dozen, some clamped (lo == hi), some mixed.
+                let level = ((i / 7) as f64 * 0.37).sin() * 1.3 + 1.0 + 0.2 * rng.next();
+                TensionBracket::locate(&tensions, level)
+            })
+            .collect();
+        assert!(ts.iter().any(|t| t.lo == t.hi) && ts.iter().any(|t| t.lo != t.hi));
+        for points in 1..=9 {
+            let backbones: Vec<Vec<PointBackbone>> = (0..points).map(point_backbones).collect();
+            let xs: Vec<Vec<f64>> = (0..points).map(|k| history(k, steps, &mut rng)).collect();
+            let mut want = vec![vec![0.0; steps]; points];
+            let mut reference: Vec<MasingPath> = (0..points).map(|_| MasingPath::new(3)).collect();
+            for k in 0..points {
+                // What the history exercises: reversals, loop closings, segment changes.
+                let (mut pushes, mut closings, mut moves) = (0, 0, 0);
+                for i in 0..steps {
+                    let (depth, segment) = (reference[k].depth, reference[k].segment.clone());
+                    want[k][i] = reference[k].advance(&backbones[k], xs[k][i], &ts[i]);
+                    pushes += usize::from(reference[k].depth > depth);
+                    closings += usize::from(reference[k].depth < depth);
+                    moves += usize::from(reference[k].segment != segment);
+                }
+                assert!(
+                    pushes > 500 && closings > 100 && moves > 500,
+                    "point {k}: {pushes} reversals, {closings} closings, {moves} segment moves"
+                );
+            }
+            let mut paths: Vec<MasingPath> = (0..points).map(|_| MasingPath::new(3)).collect();
+            let mut got = vec![vec![0.0; steps]; points];
+            let (mut runs, mut at, mut len) = (Vec::new(), 0, 1);
+            while at < steps {
+                let end = (at + len).min(steps);
+                bracket_runs(&ts[at..end], &mut runs);
+                for (g, group) in paths.chunks_mut(LANES).enumerate() {
+                    let first = g * LANES;
+                    let mut values: Vec<[f64; LANES]> = (at..end)
+                        .map(|i| {
+                            std::array::from_fn(|l| xs.get(first + l).map_or(0.0, |x| x[i]))
+                        })
+                        .collect();
+                    let mut group = group.iter_mut();
+                    let mut lanes: [Option<Lane<'_>>; LANES] = std::array::from_fn(|l| {
+                        group.next().map(|path| Lane {
+                            path,
+                            backbones: &backbones[first + l],
+                        })
+                    });
+                    advance_lanes(&mut lanes, &mut values, &ts[at..end], &runs);
+                    for (l, got) in got[first..].iter_mut().take(LANES).enumerate() {
+                        for (g, v) in got[at..end].iter_mut().zip(&values) {
+                            *g = v[l];
+                        }
+                    }
+                }
+                (at, len) = (end, len % 97 + 13);
+            }
+            for k in 0..points {
+                for i in 0..steps {
+                    assert_eq!(
+                        got[k][i].to_bits(),
+                        want[k][i].to_bits(),
+                        "{points} points, point {k} step {i}: {} vs {}",
+                        got[k][i],
+                        want[k][i]
+                    );
+                }
+                assert_eq!(paths[k], reference[k], "{points} points, point {k}");
+            }
+        }
+    }
+}
