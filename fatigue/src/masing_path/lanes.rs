@@ -9,7 +9,7 @@
 //! arrays), which the compiler turns into vector code; vectorisation never fuses or reorders
 //! a lane's operations, so each lane is bit for bit the scalar path. A step where any lane
 //! has an event is then finished lane by lane by the scalar code ([`lane_events`]):
-//! [`MasingPath::advance`] for a memory event, [`HeldSegment::value`] for a segment change.
+//! [`MasingPath::advance`] for a memory event, [`HeldLanes::value`] for a segment change.
 //! A lane with no path (a group of fewer than [`LANES`] points) is idle: a fixed state that
 //! never has an event and whose output is not used.
 
@@ -39,16 +39,18 @@ struct HeldLanes {
 }
 
 impl HeldLanes {
-    /// Lane `l`'s segment by value.
+    /// [`HeldSegment::value`] of lane `l` on `backbone` (whose segment `self.index[l]` the
+    /// lane holds): g(u) on the held segment, or on the one found from it (then held) when
+    /// u has left it.
     #[inline(always)]
-    fn get(&self, l: usize) -> HeldSegment {
-        HeldSegment {
-            index: self.index[l],
-            from: self.from[l],
-            to: self.to[l],
-            intercept: self.intercept[l],
-            slope: self.slope[l],
+    fn value(&mut self, l: usize, backbone: &PointBackbone, u: f64) -> f64 {
+        if u >= self.from[l] && u < self.to[l] {
+            return self.intercept[l] + self.slope[l] * u;
         }
+        let mut index = self.index[l];
+        let v = backbone.eval_from(u, &mut index);
+        self.set(l, backbone.held(index));
+        v
     }
 
     #[inline(always)]
@@ -115,13 +117,14 @@ impl LaneState {
         st
     }
 
-    /// Lane `l` from its path (or the idle state: a branch from 0 at scale 1 with a
-    /// direction set and no closing point, x always 0, on [`IDLE_SEGMENT`]).
+    /// Lane `l` from its path (or the idle state, which never has an event at x = 0: a
+    /// branch from −1 at scale 1 with a direction set and no closing point, on
+    /// [`IDLE_SEGMENT`]).
     fn load_lane(&mut self, l: usize, lane: Option<&Lane<'_>>, run: &BracketRun) {
         let Some(Lane { path: p, backbones }) = lane else {
             self.direction[l] = 1.0;
             self.closes_at[l] = f64::NAN;
-            self.branch_x[l] = 0.0;
+            self.branch_x[l] = -1.0;
             self.inverse_scale[l] = 1.0;
             self.scale[l] = 1.0;
             self.start_lo[l] = 0.0;
@@ -214,6 +217,7 @@ fn along_run<const MIXED: bool>(
         let (w, v) = (t.w, 1.0 - t.w);
         let mut s = [0.0; LANES];
         let mut event = [0u64; LANES];
+        let mut memory = [0u64; LANES];
         for l in 0..LANES {
             // The tests as all-ones/zero masks (element-wise bit operations, no branches).
             // A memory event: memory_event's tests, the first move through `closes_at` = 0.
@@ -244,14 +248,16 @@ fn along_run<const MIXED: bool>(
                 s[l] = s_lo;
                 event[l] = reversal | closing | !in_lo;
             }
+            memory[l] = reversal | closing;
         }
         *value = s;
         if (event[0] | event[1] | event[2] | event[3]) != 0 {
-            let mask = event
-                .iter()
-                .enumerate()
-                .fold(0, |m, (l, &e)| m | (u32::from(e != 0) << l));
-            lane_events::<MIXED>(st, lanes, run, (x, t), mask, value);
+            let bits = |m: [u64; LANES]| {
+                m.iter()
+                    .enumerate()
+                    .fold(0, |b, (l, &e)| b | (u32::from(e != 0) << l))
+            };
+            lane_events::<MIXED>(st, lanes, run, (x, t), (bits(event), bits(memory)), value);
         }
         st.previous = x;
     }
@@ -263,11 +269,11 @@ fn mask(c: bool) -> u64 {
     0u64.wrapping_sub(u64::from(c))
 }
 
-/// A step at the driving curvatures `x` and bracket `t` where the lanes of `mask` (bit l:
-/// lane l) have an event, lane by lane: a lane with a memory event (or its first move) is
+/// A step at the driving curvatures `x` and bracket `t` where the lanes of `events` (bit l:
+/// lane l) have an event (those of `memory` a memory event), lane by lane: a lane with a memory event (or its first move) is
 /// synchronised into its path and takes [`MasingPath::advance`], then is reloaded; a lane
-/// that only left a held segment takes [`MasingPath::along_branch`]'s step
-/// ([`HeldSegment::value`] moves it). Their stresses replace those in `s`.
+/// that left a held segment (or is at u = ±0) takes [`MasingPath::along_branch`]'s step
+/// ([`HeldLanes::value`]). Their stresses replace those in `s`.
 #[cold]
 #[inline(never)]
 fn lane_events<const MIXED: bool>(
@@ -275,34 +281,33 @@ fn lane_events<const MIXED: bool>(
     lanes: &mut [Option<Lane<'_>>; LANES],
     run: &BracketRun,
     (x, t): ([f64; LANES], &TensionBracket),
-    mut mask: u32,
+    (mut events, memory): (u32, u32),
     s: &mut [f64; LANES],
 ) {
-    while mask != 0 {
-        let l = mask.trailing_zeros() as usize;
-        mask &= mask - 1;
+    while events != 0 {
+        let l = events.trailing_zeros() as usize;
+        events &= events - 1;
         let Some(lane) = &mut lanes[l] else { continue };
         let x = x[l];
-        if st.memory_event(l, x) {
+        // along_run's memory test is `memory_event`'s but before the first move, where it
+        // misses a non-finite x.
+        if (memory >> l) & 1 != 0 || (st.direction[l] == 0.0 && st.memory_event(l, x)) {
             st.store_lane(l, lane.path, run);
             s[l] = lane.path.advance(lane.backbones, x, t);
             st.load_lane(l, Some(lane), run);
             continue;
         }
-        let (mut lo, mut hi) = (st.lo.get(l), st.hi.get(l));
         let u = (x - st.branch_x[l]) * st.inverse_scale[l];
         let (magnitude, negative) = (u.abs(), u < 0.0);
         let odd = |v: f64| if negative { -v } else { v };
-        let (g_lo, g_hi) = (&lane.backbones[run.lo], &lane.backbones[run.hi]);
-        let s_lo = st.start_lo[l] + st.scale[l] * odd(lo.value(g_lo, magnitude));
+        let s_lo = st.start_lo[l] + st.scale[l] * odd(st.lo.value(l, &lane.backbones[run.lo], magnitude));
         s[l] = if MIXED {
-            let s_hi = st.start_hi[l] + st.scale[l] * odd(hi.value(g_hi, magnitude));
+            let g_hi = &lane.backbones[run.hi];
+            let s_hi = st.start_hi[l] + st.scale[l] * odd(st.hi.value(l, g_hi, magnitude));
             t.mix(s_lo, s_hi)
         } else {
             s_lo
         };
-        st.lo.set(l, lo);
-        st.hi.set(l, hi);
     }
 }
 
