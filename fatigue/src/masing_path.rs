@@ -339,10 +339,10 @@ impl MasingPath {
         for c in 0..self.cases {
             let v = self.case_stress(backbones, c, x);
             self.stack[at + 1 + c] = v;
+            // The new branch starts at u = 0: its segment searches start from the first
+            // segment (the segment found, hence every value, is the same from any start).
+            self.segment[c] = 0;
         }
-        // The new branch starts at u = 0: its segment searches start from the first segment
-        // (the segment found, hence every value, is the same from any start).
-        self.segment.fill(0);
         self.stack[at] = x;
         self.depth += 1;
         self.set_branch_from_stack();
