@@ -199,9 +199,14 @@ fn run_points_in_blocks(
                 // The lane's friction block becomes the point block's (swapped, not copied).
                 std::mem::swap(&mut own.friction, lane_friction);
                 own.friction.resize(n + PAD, 0.0);
-                count_block(&models[p], &shared, &mut own, 1.0, &mut counters[p], |c, cy| {
-                    sink(p, c, cy, &mut totals[p])
-                });
+                count_block(
+                    &models[p],
+                    &shared,
+                    &mut own,
+                    1.0,
+                    &mut counters[p],
+                    |c, cy| sink(p, c, cy, &mut totals[p]),
+                );
                 if let Some(q) = mirror {
                     count_block(
                         &models[q],

@@ -341,7 +341,11 @@ impl PointStressModel {
             })
         });
         advance_lanes(&mut lanes, driving, ts, runs);
-        for (l, out) in out.iter_mut().enumerate().filter(|(l, _)| points[*l].is_some()) {
+        for (l, out) in out
+            .iter_mut()
+            .enumerate()
+            .filter(|(l, _)| points[*l].is_some())
+        {
             out.clear();
             out.extend(driving.iter().map(|s| s[l]));
         }

@@ -232,9 +232,8 @@ fn along_run<const MIXED: bool>(
             // segment).
             let sign = u.to_bits() & SIGN;
             let odd = |v: f64| f64::from_bits(v.to_bits() ^ sign);
-            let in_lo = mask(magnitude >= st.lo.from[l])
-                & mask(magnitude < st.lo.to[l])
-                & mask(u != 0.0);
+            let in_lo =
+                mask(magnitude >= st.lo.from[l]) & mask(magnitude < st.lo.to[l]) & mask(u != 0.0);
             let s_lo =
                 st.start_lo[l] + st.scale[l] * odd(st.lo.intercept[l] + st.lo.slope[l] * magnitude);
             if MIXED {
@@ -300,7 +299,8 @@ fn lane_events<const MIXED: bool>(
         let u = (x - st.branch_x[l]) * st.inverse_scale[l];
         let (magnitude, negative) = (u.abs(), u < 0.0);
         let odd = |v: f64| if negative { -v } else { v };
-        let s_lo = st.start_lo[l] + st.scale[l] * odd(st.lo.value(l, &lane.backbones[run.lo], magnitude));
+        let s_lo =
+            st.start_lo[l] + st.scale[l] * odd(st.lo.value(l, &lane.backbones[run.lo], magnitude));
         s[l] = if MIXED {
             let g_hi = &lane.backbones[run.hi];
             let s_hi = st.start_hi[l] + st.scale[l] * odd(st.hi.value(l, g_hi, magnitude));
@@ -412,9 +412,7 @@ mod tests {
                 for (g, group) in paths.chunks_mut(LANES).enumerate() {
                     let first = g * LANES;
                     let mut values: Vec<[f64; LANES]> = (at..end)
-                        .map(|i| {
-                            std::array::from_fn(|l| xs.get(first + l).map_or(0.0, |x| x[i]))
-                        })
+                        .map(|i| std::array::from_fn(|l| xs.get(first + l).map_or(0.0, |x| x[i])))
                         .collect();
                     let mut group = group.iter_mut();
                     let mut lanes: [Option<Lane<'_>>; LANES] = std::array::from_fn(|l| {
