@@ -269,10 +269,11 @@ fn mask(c: bool) -> u64 {
 }
 
 /// A step at the driving curvatures `x` and bracket `t` where the lanes of `events` (bit l:
-/// lane l) have an event (those of `memory` a memory event), lane by lane: a lane with a memory event (or its first move) is
-/// synchronised into its path and takes [`MasingPath::advance`], then is reloaded; a lane
-/// that left a held segment (or is at u = ±0) takes [`MasingPath::along_branch`]'s step
-/// ([`HeldLanes::value`]). Their stresses replace those in `s`.
+/// lane l) have an event, those of `memory` a memory event, finished lane by lane: a lane
+/// with a memory event (or its first move) is synchronised into its path and takes
+/// [`MasingPath::advance`], then is reloaded; a lane that left a held segment (or is at
+/// u = ±0) takes [`MasingPath::along_branch`]'s step ([`HeldLanes::value`]). Their
+/// stresses replace those in `s`.
 #[cold]
 #[inline(never)]
 fn lane_events<const MIXED: bool>(
