@@ -90,8 +90,8 @@ const IDLE_SEGMENT: HeldSegment = HeldSegment {
 };
 
 impl LaneState {
-    /// The state of every lane at the start of `run`.
-    fn load(lanes: &[Option<Lane<'_>>; LANES], run: &BracketRun) -> Self {
+    /// A state with every lane idle (until [`Self::load`]).
+    fn new() -> Self {
         let held = HeldLanes {
             index: [0; LANES],
             from: [0.0; LANES],
@@ -111,27 +111,36 @@ impl LaneState {
             lo: held,
             hi: held,
         };
-        for (l, lane) in lanes.iter().enumerate() {
-            st.load_lane(l, lane.as_ref(), run);
-        }
+        (0..LANES).for_each(|l| st.set_idle(l));
         st
     }
 
-    /// Lane `l` from its path (or the idle state, which never has an event at x = 0: a
-    /// branch from −1 at scale 1 with a direction set and no closing point, on
-    /// [`IDLE_SEGMENT`]).
+    /// Lane `l` idle: a state that never has an event at x = 0 (a branch from −1 at scale 1
+    /// with a direction set and no closing point, on [`IDLE_SEGMENT`]).
+    fn set_idle(&mut self, l: usize) {
+        self.direction[l] = 1.0;
+        self.closes_at[l] = f64::NAN;
+        self.branch_x[l] = -1.0;
+        self.inverse_scale[l] = 1.0;
+        self.scale[l] = 1.0;
+        self.start_lo[l] = 0.0;
+        self.start_hi[l] = 0.0;
+        self.previous[l] = 0.0;
+        self.lo.set(l, IDLE_SEGMENT);
+        self.hi.set(l, IDLE_SEGMENT);
+    }
+
+    /// The state of every lane at the start of `run`.
+    fn load(&mut self, lanes: &[Option<Lane<'_>>; LANES], run: &BracketRun) {
+        for (l, lane) in lanes.iter().enumerate() {
+            self.load_lane(l, lane.as_ref(), run);
+        }
+    }
+
+    /// Lane `l` from its path (or idle: [`Self::set_idle`]).
     fn load_lane(&mut self, l: usize, lane: Option<&Lane<'_>>, run: &BracketRun) {
         let Some(Lane { path: p, backbones }) = lane else {
-            self.direction[l] = 1.0;
-            self.closes_at[l] = f64::NAN;
-            self.branch_x[l] = -1.0;
-            self.inverse_scale[l] = 1.0;
-            self.scale[l] = 1.0;
-            self.start_lo[l] = 0.0;
-            self.start_hi[l] = 0.0;
-            self.previous[l] = 0.0;
-            self.lo.set(l, IDLE_SEGMENT);
-            self.hi.set(l, IDLE_SEGMENT);
+            self.set_idle(l);
             return;
         };
         self.direction[l] = p.direction;
@@ -181,12 +190,13 @@ pub(crate) fn advance_lanes(
     runs: &[BracketRun],
 ) {
     let n = values.len().min(ts.len());
+    let mut st = LaneState::new();
     for run in runs {
         let end = run.end.min(n);
         if run.start >= end {
             continue;
         }
-        let mut st = LaneState::load(lanes, run);
+        st.load(lanes, run);
         let (values, ts) = (&mut values[run.start..end], &ts[run.start..end]);
         if run.lo == run.hi {
             along_run::<false>(&mut st, lanes, run, values, ts);
