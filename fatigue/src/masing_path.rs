@@ -283,17 +283,10 @@ impl MasingPath {
         self.depth
     }
 
-    /// Stress of case `c` on the current branch at `x`.
-    #[inline(always)]
-    fn case_stress(&mut self, backbones: &[PointBackbone], c: usize, x: f64) -> f64 {
-        // scale is 1 or 2: multiply by its exact inverse rather than divide.
-        let u = (x - self.branch_x) * self.inverse_scale;
-        self.branch_stress[c] + self.branch_scale * backbones[c].odd(u, &mut self.segment[c])
-    }
-
-    /// The stress on the current branch at `x` mixed at the tension bracket `t`: the same
-    /// values as [`Self::case_stress`] of `t.lo` and `t.hi`, with the branch argument and
-    /// its sign computed once for both.
+    /// The stress on the current branch at `x` mixed at the tension bracket `t`: the stress
+    /// of case c, σ_start,c + scale·g_c(u) with u = (x − x_start)/scale (as in
+    /// [`Self::push_reversal`]), of `t.lo` and `t.hi`, with the branch argument and its sign
+    /// computed once for both.
     #[inline(always)]
     fn bracket_stress(&mut self, backbones: &[PointBackbone], t: &TensionBracket, x: f64) -> f64 {
         let branch = Branch {
@@ -336,14 +329,22 @@ impl MasingPath {
         if self.stack.len() < at + stride {
             self.stack.resize(at + stride, 0.0);
         }
-        for c in 0..self.cases {
-            let v = self.case_stress(backbones, c, x);
-            self.stack[at + 1 + c] = v;
+        // Every case's stress on the branch under way, σ_start,c + scale·g_c(u); scale is 1
+        // or 2: multiply by its exact inverse rather than divide.
+        let u = (x - self.branch_x) * self.inverse_scale;
+        let row = &mut self.stack[at..at + stride];
+        row[0] = x;
+        for (((out, start), segment), backbone) in row[1..]
+            .iter_mut()
+            .zip(&self.branch_stress)
+            .zip(self.segment.iter_mut())
+            .zip(backbones)
+        {
+            *out = start + self.branch_scale * backbone.odd(u, segment);
             // The new branch starts at u = 0: its segment searches start from the first
             // segment (the segment found, hence every value, is the same from any start).
-            self.segment[c] = 0;
+            *segment = 0;
         }
-        self.stack[at] = x;
         self.depth += 1;
         self.set_branch_from_stack();
     }
