@@ -336,17 +336,24 @@ impl MasingPath {
         row[0] = x;
         for (((out, start), segment), backbone) in row[1..]
             .iter_mut()
-            .zip(&self.branch_stress)
+            .zip(self.branch_stress.iter_mut())
             .zip(self.segment.iter_mut())
             .zip(backbones)
         {
-            *out = start + self.branch_scale * backbone.odd(u, segment);
-            // The new branch starts at u = 0: its segment searches start from the first
-            // segment (the segment found, hence every value, is the same from any start).
+            let v = *start + self.branch_scale * backbone.odd(u, segment);
+            // The new branch starts here (what set_branch_from_stack would copy from the
+            // row) ...
+            (*out, *start) = (v, v);
+            // ... at u = 0: its segment searches start from the first segment (the segment
+            // found, hence every value, is the same from any start).
             *segment = 0;
         }
         self.depth += 1;
-        self.set_branch_from_stack();
+        // The rest of set_branch_from_stack for the row just written.
+        self.closes_at = self.closing_point();
+        self.branch_x = x;
+        self.branch_scale = 2.0;
+        self.inverse_scale = 0.5;
     }
 
     #[inline]

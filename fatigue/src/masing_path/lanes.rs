@@ -138,6 +138,7 @@ impl LaneState {
     }
 
     /// Lane `l` from its path (or idle: [`Self::set_idle`]).
+    #[inline(always)]
     fn load_lane(&mut self, l: usize, lane: Option<&Lane<'_>>, run: &BracketRun) {
         let Some(Lane { path: p, backbones }) = lane else {
             self.set_idle(l);
