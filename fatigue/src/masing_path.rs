@@ -65,7 +65,8 @@ impl PointBackbone {
     }
 
     /// g(u) for u ≥ 0, starting the segment search at `*seg` (updated): O(1) when the argument
-    /// moves little between calls, as along a time history.
+    /// moves little between calls, as along a time history. An infinite u is on the last
+    /// segment (whose end, +∞, it reaches).
     #[inline(always)]
     fn eval_from(&self, u: f64, seg: &mut usize) -> f64 {
         let mut i = *seg;
@@ -73,7 +74,7 @@ impl PointBackbone {
             let s = &self.segments[i];
             if u < s[0] {
                 i -= 1;
-            } else if u >= s[1] {
+            } else if u >= s[1] && i + 1 < self.segments.len() {
                 i += 1;
             } else {
                 break s;

@@ -48,6 +48,11 @@ impl HeldLanes {
             return self.intercept[l] + self.slope[l] * u;
         }
         let mut index = self.index[l];
+        if u >= self.to[l] && self.to[l] < f64::INFINITY {
+            // |u| grows along a branch: the search starts at the next segment, which
+            // begins where this one ends (the segment found is the same from any start).
+            index += 1;
+        }
         let v = backbone.eval_from(u, &mut index);
         self.set(l, backbone.held(index));
         v
@@ -361,7 +366,8 @@ mod tests {
     /// A driving-curvature history per point: a random walk with a drifting mean (reversals,
     /// nested loops closing, excursions back through the virgin curve's range), plateaus
     /// (repeated samples, zero steps) of point-dependent placement, a leading stretch at 0
-    /// (steps before the first move) and one NaN sample in point 2's history.
+    /// (steps before the first move), one NaN sample in point 2's history and an infinite
+    /// one near the end of point 3's.
     fn history(k: usize, steps: usize, rng: &mut Rng) -> Vec<f64> {
         let mut x = 0.0;
         (0..steps)
@@ -369,10 +375,11 @@ mod tests {
                 if i >= 3 + k && i % (5 + k % 3) != 0 {
                     x += (rng.next() - 0.5) * 0.004 + 0.002 * (i as f64 * 0.013).sin() - 0.02 * x;
                 }
-                if k == 2 && i == 1234 {
-                    f64::NAN
-                } else {
-                    x
+                match (k, i) {
+                    (2, 1234) => f64::NAN,
+                    // Near the end (what follows is NaN): an infinite driving curvature.
+                    (3, i) if i + 9 == steps => f64::INFINITY,
+                    _ => x,
                 }
             })
             .collect()
@@ -452,7 +459,12 @@ mod tests {
                         want[k][i]
                     );
                 }
-                assert_eq!(paths[k], reference[k], "{points} points, point {k}");
+                // The same memory (as printed: a NaN stored after the NaN sample is not == itself).
+                assert_eq!(
+                    format!("{:?}", paths[k]),
+                    format!("{:?}", reference[k]),
+                    "{points} points, point {k}"
+                );
             }
         }
     }
