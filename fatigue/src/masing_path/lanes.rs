@@ -272,7 +272,12 @@ fn along_run<const MIXED: bool>(
                     .enumerate()
                     .fold(0, |b, (l, &e)| b | (u32::from(e != 0) << l))
             };
-            lane_events::<MIXED>(st, lanes, run, (x, t), (bits(event), bits(memory)), value);
+            match bits(memory) {
+                0 => lane_moves::<MIXED>(st, lanes, run, (x, t), bits(event), value),
+                memory => {
+                    lane_events::<MIXED>(st, lanes, run, (x, t), (bits(event), memory), value)
+                }
+            }
         }
         st.previous = x;
     }
@@ -288,8 +293,7 @@ fn mask(c: bool) -> u64 {
 /// lane l) have an event, those of `memory` a memory event, finished lane by lane: a lane
 /// with a memory event (or its first move) is synchronised into its path and takes
 /// [`MasingPath::advance`], then is reloaded; a lane that left a held segment (or is at
-/// u = ±0) takes [`MasingPath::along_branch`]'s step ([`HeldLanes::value`]). Their
-/// stresses replace those in `s`.
+/// u = ±0) takes [`segment_step`]. Their stresses replace those in `s`.
 #[cold]
 #[inline(never)]
 fn lane_events<const MIXED: bool>(
@@ -311,20 +315,59 @@ fn lane_events<const MIXED: bool>(
             st.store_lane(l, lane.path, run);
             s[l] = lane.path.advance(lane.backbones, x, t);
             st.load_lane(l, Some(lane), run);
-            continue;
-        }
-        let u = (x - st.branch_x[l]) * st.inverse_scale[l];
-        let (magnitude, negative) = (u.abs(), u < 0.0);
-        let odd = |v: f64| if negative { -v } else { v };
-        let s_lo =
-            st.start_lo[l] + st.scale[l] * odd(st.lo.value(l, &lane.backbones[run.lo], magnitude));
-        s[l] = if MIXED {
-            let g_hi = &lane.backbones[run.hi];
-            let s_hi = st.start_hi[l] + st.scale[l] * odd(st.hi.value(l, g_hi, magnitude));
-            t.mix(s_lo, s_hi)
         } else {
-            s_lo
+            s[l] = segment_step::<MIXED>(st, l, lane.backbones, run, (x, t));
+        }
+    }
+}
+
+/// [`lane_events`] of a step with no memory event (`events` only segment changes), in a
+/// smaller function: [`segment_step`] for each lane, unless one is before its first move
+/// (then [`lane_events`] for it and the rest).
+#[cold]
+#[inline(never)]
+fn lane_moves<const MIXED: bool>(
+    st: &mut LaneState,
+    lanes: &mut [Option<Lane<'_>>; LANES],
+    run: &BracketRun,
+    (x, t): ([f64; LANES], &TensionBracket),
+    mut events: u32,
+    s: &mut [f64; LANES],
+) {
+    while events != 0 {
+        let l = events.trailing_zeros() as usize;
+        let Some(lane) = &lanes[l] else {
+            events &= events - 1;
+            continue;
         };
+        if st.direction[l] == 0.0 {
+            return lane_events::<MIXED>(st, lanes, run, (x, t), (events, 0), s);
+        }
+        events &= events - 1;
+        s[l] = segment_step::<MIXED>(st, l, lane.backbones, run, (x[l], t));
+    }
+}
+
+/// [`MasingPath::along_branch`]'s step of lane `l` (no memory event) at `x`: each backbone
+/// of the bracket on its held segment, moved when u has left it ([`HeldLanes::value`]).
+#[inline(always)]
+fn segment_step<const MIXED: bool>(
+    st: &mut LaneState,
+    l: usize,
+    backbones: &[PointBackbone],
+    run: &BracketRun,
+    (x, t): (f64, &TensionBracket),
+) -> f64 {
+    let u = (x - st.branch_x[l]) * st.inverse_scale[l];
+    let (magnitude, negative) = (u.abs(), u < 0.0);
+    let odd = |v: f64| if negative { -v } else { v };
+    let s_lo = st.start_lo[l] + st.scale[l] * odd(st.lo.value(l, &backbones[run.lo], magnitude));
+    if MIXED {
+        let g_hi = &backbones[run.hi];
+        let s_hi = st.start_hi[l] + st.scale[l] * odd(st.hi.value(l, g_hi, magnitude));
+        t.mix(s_lo, s_hi)
+    } else {
+        s_lo
     }
 }
 
