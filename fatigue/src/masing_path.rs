@@ -18,6 +18,9 @@
 
 use riser_shared::hysteresis::TensionBracket;
 
+mod lanes;
+pub(crate) use lanes::{advance_lanes, Lane, LANES};
+
 /// A piecewise-linear backbone g(u), u ≥ 0, through (0, 0); the last slope continues.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PointBackbone {
@@ -62,7 +65,8 @@ impl PointBackbone {
     }
 
     /// g(u) for u ≥ 0, starting the segment search at `*seg` (updated): O(1) when the argument
-    /// moves little between calls, as along a time history.
+    /// moves little between calls, as along a time history. An infinite u is on the last
+    /// segment (whose end, +∞, it reaches).
     #[inline(always)]
     fn eval_from(&self, u: f64, seg: &mut usize) -> f64 {
         let mut i = *seg;
@@ -70,7 +74,7 @@ impl PointBackbone {
             let s = &self.segments[i];
             if u < s[0] {
                 i -= 1;
-            } else if u >= s[1] {
+            } else if u >= s[1] && i + 1 < self.segments.len() {
                 i += 1;
             } else {
                 break s;
@@ -280,17 +284,10 @@ impl MasingPath {
         self.depth
     }
 
-    /// Stress of case `c` on the current branch at `x`.
-    #[inline(always)]
-    fn case_stress(&mut self, backbones: &[PointBackbone], c: usize, x: f64) -> f64 {
-        // scale is 1 or 2: multiply by its exact inverse rather than divide.
-        let u = (x - self.branch_x) * self.inverse_scale;
-        self.branch_stress[c] + self.branch_scale * backbones[c].odd(u, &mut self.segment[c])
-    }
-
-    /// The stress on the current branch at `x` mixed at the tension bracket `t`: the same
-    /// values as [`Self::case_stress`] of `t.lo` and `t.hi`, with the branch argument and
-    /// its sign computed once for both.
+    /// The stress on the current branch at `x` mixed at the tension bracket `t`: the stress
+    /// of case c, σ_start,c + scale·g_c(u) with u = (x − x_start)/scale (as in
+    /// [`Self::push_reversal`]), of `t.lo` and `t.hi`, with the branch argument and its sign
+    /// computed once for both.
     #[inline(always)]
     fn bracket_stress(&mut self, backbones: &[PointBackbone], t: &TensionBracket, x: f64) -> f64 {
         let branch = Branch {
@@ -333,13 +330,31 @@ impl MasingPath {
         if self.stack.len() < at + stride {
             self.stack.resize(at + stride, 0.0);
         }
-        for c in 0..self.cases {
-            let v = self.case_stress(backbones, c, x);
-            self.stack[at + 1 + c] = v;
+        // Every case's stress on the branch under way, σ_start,c + scale·g_c(u); scale is 1
+        // or 2: multiply by its exact inverse rather than divide.
+        let u = (x - self.branch_x) * self.inverse_scale;
+        let row = &mut self.stack[at..at + stride];
+        row[0] = x;
+        for (((out, start), segment), backbone) in row[1..]
+            .iter_mut()
+            .zip(self.branch_stress.iter_mut())
+            .zip(self.segment.iter_mut())
+            .zip(backbones)
+        {
+            let v = *start + self.branch_scale * backbone.odd(u, segment);
+            // The new branch starts here (what set_branch_from_stack would copy from the
+            // row) ...
+            (*out, *start) = (v, v);
+            // ... at u = 0: its segment searches start from the first segment (the segment
+            // found, hence every value, is the same from any start).
+            *segment = 0;
         }
-        self.stack[at] = x;
         self.depth += 1;
-        self.set_branch_from_stack();
+        // The rest of set_branch_from_stack for the row just written.
+        self.closes_at = self.closing_point();
+        self.branch_x = x;
+        self.branch_scale = 2.0;
+        self.inverse_scale = 0.5;
     }
 
     #[inline]
