@@ -63,11 +63,14 @@ impl SharedBlock {
     }
 }
 
-/// Lanes of the vectorised corner loop (4 doubles with AVX2), less one: each run's corner
-/// loop runs to a whole number of lanes, past the run's end into the next run's first
-/// steps (which that run then writes again, its own values last) or into this padding at
-/// the end of the block, so that no run ends in a scalar remainder loop.
-const PAD: usize = 3;
+/// Lanes of the vectorised corner loop (4 doubles with AVX2).
+const LANES: usize = 4;
+
+/// [`LANES`] less one: each run's corner loop runs to a whole number of lanes, past the
+/// run's end into the next run's first steps (which that run then writes again, its own
+/// values last) or into this padding at the end of the block, so that no run ends in a
+/// scalar remainder loop.
+const PAD: usize = LANES - 1;
 
 /// A point's own per-step arrays of a block: its driving curvature, its friction stress,
 /// and the stress at each of its four corners.
@@ -238,7 +241,7 @@ fn count_block(
     let [c0, c1, c2, c3] = &mut own.corners;
     for run in &shared.runs {
         // To a whole number of lanes (see PAD): at most PAD steps past the run's end.
-        let r = run.start..run.start + (run.end - run.start).next_multiple_of(PAD + 1);
+        let r = run.start..run.start + (run.end - run.start).next_multiple_of(LANES);
         corners_over_run(
             (m.local_per_curvature(run.lo), m.local_per_curvature(run.hi)),
             sign,
@@ -275,8 +278,13 @@ struct RunInputs<'a> {
 /// local bending coefficients `a` (lower) and `b` (upper): per step, with the step's weight
 /// w, exactly [`PointStressModel::local_bending`] (`mix` = (1 − w)·a + w·b of each
 /// coefficient, times κ₁ and κ₂) and the corner sums of [`crate::wire_stress::corner_stresses`].
-/// An element-wise loop over plain slices: the compiler vectorises it across steps, which
-/// never reorders an operation of a step, so every stress is bit for bit the scalar one.
+///
+/// The run's length is a whole number of [`LANES`] (see [`PAD`]). Each group of `LANES`
+/// steps is read into plain arrays, computed lane by lane and written back: the compiler
+/// makes one vector operation of each lane-wise operation (never reordering an operation
+/// of a step, so every stress is bit for bit the scalar one), and as every read of a group
+/// comes before its writes it needs no run-time test that the output arrays do not overlap
+/// the inputs (which a loop over the slices, held in structs, needed once per run).
 #[inline(always)]
 fn corners_over_run(
     (a, b): ([f64; 4], [f64; 4]),
@@ -285,6 +293,7 @@ fn corners_over_run(
     [s0, s1, s2, s3]: [&mut [f64]; 4],
 ) {
     let n = input.k1.len();
+    debug_assert_eq!(n % LANES, 0);
     let (k1, k2, w, mean, f) = (
         &input.k1[..n],
         &input.k2[..n],
@@ -293,18 +302,36 @@ fn corners_over_run(
         &input.friction[..n],
     );
     let (s0, s1, s2, s3) = (&mut s0[..n], &mut s1[..n], &mut s2[..n], &mut s3[..n]);
-    for i in 0..n {
-        let (v, w) = (1.0 - w[i], w[i]);
-        let ln = (v * a[0] + w * b[0]) * k1[i] + (v * a[1] + w * b[1]) * k2[i];
-        let lt = (v * a[2] + w * b[2]) * k1[i] + (v * a[3] + w * b[3]) * k2[i];
-        // sign·f is exact (±1), so mean + (−f) is the mirror point's base bit for bit; then
-        // (base ± ln) ± lt as in corner_stresses.
-        let base = mean[i] + sign * f[i];
-        let (plus, minus) = (base + ln, base - ln);
-        s0[i] = plus + lt;
-        s1[i] = plus - lt;
-        s2[i] = minus + lt;
-        s3[i] = minus - lt;
+    let lanes =
+        |x: &[f64], j: usize| -> [f64; LANES] { x[j..j + LANES].try_into().expect("LANES steps") };
+    let mut j = 0;
+    while j + LANES <= n {
+        let (k1, k2, w, mean, f) = (
+            lanes(k1, j),
+            lanes(k2, j),
+            lanes(w, j),
+            lanes(mean, j),
+            lanes(f, j),
+        );
+        let mut out = [[0.0; LANES]; 4];
+        for i in 0..LANES {
+            let (v, w) = (1.0 - w[i], w[i]);
+            let ln = (v * a[0] + w * b[0]) * k1[i] + (v * a[1] + w * b[1]) * k2[i];
+            let lt = (v * a[2] + w * b[2]) * k1[i] + (v * a[3] + w * b[3]) * k2[i];
+            // sign·f is exact (±1), so mean + (−f) is the mirror point's base bit for bit;
+            // then (base ± ln) ± lt as in corner_stresses.
+            let base = mean[i] + sign * f[i];
+            let (plus, minus) = (base + ln, base - ln);
+            out[0][i] = plus + lt;
+            out[1][i] = plus - lt;
+            out[2][i] = minus + lt;
+            out[3][i] = minus - lt;
+        }
+        s0[j..j + LANES].copy_from_slice(&out[0]);
+        s1[j..j + LANES].copy_from_slice(&out[1]);
+        s2[j..j + LANES].copy_from_slice(&out[2]);
+        s3[j..j + LANES].copy_from_slice(&out[3]);
+        j += LANES;
     }
 }
 

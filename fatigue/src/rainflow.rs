@@ -68,6 +68,14 @@ impl TurningPoints {
 
     /// Feed the samples `xs` in order: the same turning points as [`Self::push`] one by
     /// one, with the excursion's state kept in registers over the slice.
+    ///
+    /// Once the direction is known the candidate is always the previous sample, so sample
+    /// i continues the excursion exactly when m = (x_i − x_{i−1})·direction ≥ 0 (a plateau
+    /// continues, a NaN never does). That test runs on 8 samples at once, without a
+    /// branch (two 4-lane vector subtractions, products and compares read straight from the
+    /// slice: x_i and x_{i−1} are the slice at two offsets); a chunk where every sample
+    /// continues is one excursion. In the others ([`turning_points_of_lanes`]) the turning
+    /// points are read off lane masks, 4 samples at a time.
     #[inline(always)]
     pub fn push_slice(&mut self, xs: &[f64], mut emit: impl FnMut(f64)) {
         let mut rest = xs;
@@ -79,57 +87,41 @@ impl TurningPoints {
             self.push(x, &mut emit);
             rest = tail;
         }
-        let (mut candidate, mut direction) = (self.candidate, self.direction);
-        // The candidate is always the previous sample, so a sample continues the excursion
-        // exactly when its difference from the sample before it, times the direction, is
-        // ≥ 0 (a plateau continues, a NaN never does). Tested for CHUNK samples at once,
-        // without a branch: a chunk where every sample continues is one excursion. In the
-        // others each turning point is read off the masks of the samples that would not
-        // continue ([`failure_masks`]): the first failing sample under the direction under way ends the excursion
-        // (the sample before it is the turning point) and the direction flips; under the
-        // flipped direction a sample fails when −m ≥ 0 fails, i.e. when m ≤ 0 fails
-        // (m·(−1) is exactly −m), so both masks come from the same products.
-        const CHUNK: usize = 8;
-        let mut chunks = rest.chunks_exact(CHUNK);
-        for chunk in &mut chunks {
-            let mut m = [0.0; CHUNK];
-            m[0] = (chunk[0] - candidate) * direction;
-            for k in 1..CHUNK {
-                m[k] = (chunk[k] - chunk[k - 1]) * direction;
-            }
-            let mut continues = true;
-            for &v in &m {
-                continues &= v >= 0.0;
-            }
-            if !continues {
-                let (mut now, mut other) = failure_masks(&m);
-                // The samples not yet walked: bytes `from..` (a mask of them, shifted out).
-                let mut rest_mask = u64::MAX;
-                loop {
-                    let pending = now & rest_mask;
-                    if pending == 0 {
-                        break;
-                    }
-                    let k = (pending.trailing_zeros() / 8) as usize;
-                    emit(if k == 0 { candidate } else { chunk[k - 1] });
-                    direction = -direction;
-                    std::mem::swap(&mut now, &mut other);
-                    // Bytes k + 1.. (none after the last byte: checked_shl of 64 is None).
-                    rest_mask = u64::MAX.checked_shl(8 * (k as u32 + 1)).unwrap_or(0);
-                }
-            }
-            candidate = chunk[CHUNK - 1];
-        }
-        for &x in chunks.remainder() {
-            if (x - candidate) * direction >= 0.0 {
-                candidate = x;
-                continue;
-            }
-            emit(candidate);
+        let Some((&first, _)) = rest.split_first() else {
+            return;
+        };
+        let mut direction = self.direction;
+        // The first sample against the candidate (the last sample of the previous slice).
+        if !continues(first - self.candidate, direction) {
+            emit(self.candidate);
             direction = -direction;
-            candidate = x;
         }
-        self.candidate = candidate;
+        // Then sample i against sample i − 1 of the slice: chunk c is the window
+        // rest[i − 1 ..= i + CHUNK − 1], i = 1 + c·CHUNK.
+        let mut i = 1;
+        while let Some(window) = rest.get(i - 1..i + CHUNK) {
+            let window: &[f64; CHUNK + 1] = window.try_into().expect("a window of CHUNK + 1");
+            let mut all = true;
+            for k in 0..CHUNK {
+                all &= continues(window[k + 1] - window[k], direction);
+            }
+            if !all {
+                let (lo, hi): (&[f64; LANES + 1], &[f64; LANES + 1]) = (
+                    window[..=LANES].try_into().expect("the first lanes"),
+                    window[LANES..].try_into().expect("the last lanes"),
+                );
+                turning_points_of_lanes(lo, &mut direction, &mut emit);
+                turning_points_of_lanes(hi, &mut direction, &mut emit);
+            }
+            i += CHUNK;
+        }
+        for w in rest[i - 1..].windows(2) {
+            if !continues(w[1] - w[0], direction) {
+                emit(w[0]);
+                direction = -direction;
+            }
+        }
+        self.candidate = rest[rest.len() - 1];
         self.direction = direction;
     }
 
@@ -142,15 +134,60 @@ impl TurningPoints {
     }
 }
 
-/// The masks of the samples of a chunk whose products m = difference × direction fail the
-/// continuation test under the direction under way, `!(m ≥ 0)`, and under the flipped one,
-/// `!(m ≤ 0)`: byte k is 1 when sample k fails (a NaN fails both), a layout the compiler
-/// builds from vector compares with packs, no branch and no per-sample bit shifting.
+/// Whether a sample whose difference from the sample before it is `d` continues the
+/// excursion under way in `direction`: d·direction ≥ 0 (a plateau continues, a NaN never
+/// does).
 #[inline(always)]
-fn failure_masks(m: &[f64; 8]) -> (u64, u64) {
-    let now: [u8; 8] = std::array::from_fn(|k| u8::from(m[k] < 0.0 || m[k].is_nan()));
-    let other: [u8; 8] = std::array::from_fn(|k| u8::from(m[k] > 0.0 || m[k].is_nan()));
-    (u64::from_le_bytes(now), u64::from_le_bytes(other))
+fn continues(d: f64, direction: f64) -> bool {
+    d * direction >= 0.0
+}
+
+/// Samples whose continuation test [`TurningPoints::push_slice`] makes at once.
+const CHUNK: usize = 8;
+
+/// Lanes of a vector of doubles (AVX2): the unit in which a chunk's turning points are found.
+const LANES: usize = 4;
+const _: () = assert!(CHUNK == 2 * LANES);
+
+/// The turning points among the samples `w[1..]`, each tested against the sample before
+/// it, under the excursion's `direction` (flipped at each one); `emit` gets each in order.
+///
+/// With m = (w[k+1] − w[k])·direction, sample k + 1 fails the continuation test under the
+/// direction under way when `!(m ≥ 0)` and under the flipped one when `!(m ≤ 0)` (m·(−1)
+/// is exactly −m; a NaN fails both). Both are lane masks, one bit per sample, formed by
+/// vector compares; the walk takes the first failing sample under the direction under way
+/// (the sample before it is the turning point), flips the direction and goes on under the
+/// other mask from the next sample.
+#[inline(always)]
+fn turning_points_of_lanes(w: &[f64; LANES + 1], direction: &mut f64, emit: &mut impl FnMut(f64)) {
+    let m: [f64; LANES] = std::array::from_fn(|k| (w[k + 1] - w[k]) * *direction);
+    let mut fails = lane_bits(&m, |v| v < 0.0 || v.is_nan());
+    if fails == 0 {
+        return;
+    }
+    let mut flipped = lane_bits(&m, |v| v > 0.0 || v.is_nan());
+    loop {
+        let k = fails.trailing_zeros();
+        emit(w[k as usize]);
+        *direction = -*direction;
+        std::mem::swap(&mut fails, &mut flipped);
+        // Samples k + 1.. only (k ≤ 3, so the shift is in range).
+        fails &= u32::MAX << (k + 1);
+        if fails == 0 {
+            return;
+        }
+    }
+}
+
+/// Bit k set when `test(m[k])`: written lane by lane, the form that the compiler turns
+/// into one vector compare and a move-mask.
+#[inline(always)]
+fn lane_bits(m: &[f64; LANES], test: impl Fn(f64) -> bool) -> u32 {
+    let mut bits = 0;
+    for (k, &v) in m.iter().enumerate() {
+        bits |= u32::from(test(v)) << k;
+    }
+    bits
 }
 
 /// Streaming ASTM E1049-85 §5.4.4 rainflow counter over a sampled history.
