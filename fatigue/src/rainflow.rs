@@ -515,6 +515,62 @@ mod tests {
         }
     }
 
+    /// The lane masks of a chunk that holds turning points ([`turning_points_of_lanes`]):
+    /// every one of the 2⁸ patterns of direction changes inside a chunk of 8 samples (so
+    /// turning points in every lane of both 4-lane halves, at a half's first lane, whose
+    /// turning point is the sample before the half, and several in one half), each with
+    /// plateaus (zero steps) and, in one variant, a NaN, fed in slices of every length 1–19
+    /// (every alignment of chunks to the history): the cycles of `push` one by one, bit for
+    /// bit. A wrong lane, mask or shift in the walk makes a pattern fail.
+    #[test]
+    fn push_slice_is_push_for_every_turning_point_pattern_in_a_chunk() {
+        for pattern in 0u32..256 {
+            for variant in 0..3 {
+                // A rising start, then three chunks whose steps flip sign where the
+                // pattern's bits are set (steps of uneven size, some of them zero).
+                let mut history = vec![0.0, 1.0];
+                let mut step = 1.0;
+                for i in 0..24 {
+                    if pattern >> (i % 8) & 1 == 1 {
+                        step = -step;
+                    }
+                    let size = match (variant, i % 5) {
+                        (1, 2) => 0.0,
+                        _ => 1.0 + (i % 3) as f64 * 0.25,
+                    };
+                    history.push(history[history.len() - 1] + step * size);
+                }
+                if variant == 2 {
+                    history[2 + (pattern as usize % 24)] = f64::NAN;
+                }
+                let mut want = Vec::new();
+                let mut one = Rainflow::new();
+                for &x in &history {
+                    one.push(x, |c| want.push(c));
+                }
+                one.finish(|c| want.push(c));
+                for len in 1..20 {
+                    let mut got = Vec::new();
+                    let mut sliced = Rainflow::new();
+                    for slice in history.chunks(len) {
+                        sliced.push_slice(slice, |c| got.push(c));
+                    }
+                    sliced.finish(|c| got.push(c));
+                    let bits = |v: &[Cycle]| -> Vec<(u64, u64, f64)> {
+                        v.iter()
+                            .map(|c| (c.range.to_bits(), c.mean.to_bits(), c.count))
+                            .collect()
+                    };
+                    assert_eq!(
+                        bits(&got),
+                        bits(&want),
+                        "pattern {pattern:08b}, variant {variant}, slices of {len}"
+                    );
+                }
+            }
+        }
+    }
+
     #[test]
     fn empty_and_single_sample_histories_have_no_cycles() {
         assert!(count_cycles(&[]).is_empty());
