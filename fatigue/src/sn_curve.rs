@@ -92,29 +92,55 @@ pub struct SnCurve {
     pub thickness_factor: f64,
     /// Range at the knee, Pa (cached: Δσ_k = 10^((log10 a₁ − log10 N_k)/m₁) MPa).
     knee_range_pa: f64,
-    /// 1/a of each segment (a for Δσ in MPa), cached for [`SnCurve::damage`].
+    /// What [`SnCurve::damage`] needs of each segment, in a fixed array indexed by the
+    /// segment (a one-slope curve repeats its segment), so no length is tested per cycle.
     #[serde(skip)]
-    inverse_a: Vec<f64>,
-    /// Each segment's m as an integer exponent when it is one in 1–16 (Δσ^m by `powi`),
-    /// `None` for `powf`; cached so that [`SnCurve::damage`] does not test m per cycle.
-    #[serde(skip)]
-    integer_m: Vec<Option<i32>>,
+    power: [SegmentPower; 2],
 }
 
-/// [`SnCurve::integer_m`] of each segment.
-fn integer_m(segments: &[SnSegment]) -> Vec<Option<i32>> {
-    segments
-        .iter()
-        .map(|s| (s.m.fract() == 0.0 && (1.0..=16.0).contains(&s.m)).then_some(s.m as i32))
-        .collect()
+/// A segment as [`SnCurve::damage`] evaluates it: count·Δσ^m·(1/a).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SegmentPower {
+    /// 1/a = 10^(−log10 a) (a for Δσ in MPa).
+    inverse_a: f64,
+    /// m as an integer exponent when it is one in 1–16 (Δσ^m by [`integer_power`], bit for
+    /// bit `powi`), `None` for `powf`; cached so that m is not tested per cycle.
+    integer_m: Option<i32>,
+    m: f64,
+}
+
+/// [`SnCurve::power`] of the segments (one or two).
+fn segment_powers(segments: &[SnSegment]) -> [SegmentPower; 2] {
+    let power = |s: &SnSegment| SegmentPower {
+        inverse_a: 10f64.powf(-s.log10_a_mpa),
+        integer_m: (s.m.fract() == 0.0 && (1.0..=16.0).contains(&s.m)).then_some(s.m as i32),
+        m: s.m,
+    };
+    let first = power(&segments[0]);
+    [first, segments.get(1).map_or(first, power)]
 }
 
 /// x^m for an integer m in 1–16 by binary powering (x, x², x⁴, … multiplied in from the
 /// lowest bit up): the operations, in order, of compiler-builtins' `__powidf2`, which
 /// `f64::powi` calls for an exponent not known at compile time, so the value is bit for bit
 /// that of `x.powi(m)` (`1.0·x` is exact), without the call.
+///
+/// The exponents of the DNV-RP-C203 curves (3, 4, 5) are written out, in that order of
+/// operations: x·x², x²·x² (1·x⁴ is exact) and x·x⁴.
 #[inline(always)]
 fn integer_power(x: f64, m: i32) -> f64 {
+    match m {
+        3 => return x * (x * x),
+        4 => {
+            let x2 = x * x;
+            return x2 * x2;
+        }
+        5 => {
+            let x2 = x * x;
+            return x * (x2 * x2);
+        }
+        _ => {}
+    }
     let (mut x, mut m, mut r) = (x, m.unsigned_abs(), 1.0);
     loop {
         if m & 1 != 0 {
@@ -128,21 +154,12 @@ fn integer_power(x: f64, m: i32) -> f64 {
     }
 }
 
-/// 1/a = 10^(−log10 a) of each segment.
-fn inverse_a(segments: &[SnSegment]) -> Vec<f64> {
-    segments
-        .iter()
-        .map(|s| 10f64.powf(-s.log10_a_mpa))
-        .collect()
-}
-
 impl SnCurve {
     /// A one-slope curve.
     pub fn one_slope(name: impl Into<String>, segment: SnSegment) -> Self {
         SnCurve {
             name: name.into(),
-            inverse_a: inverse_a(&[segment]),
-            integer_m: integer_m(&[segment]),
+            power: segment_powers(&[segment]),
             segments: vec![segment],
             knee_cycles: None,
             endurance_limit_pa: None,
@@ -162,8 +179,7 @@ impl SnCurve {
             PA_PER_MPA * 10f64.powf((first.log10_a_mpa - knee_cycles.log10()) / first.m);
         SnCurve {
             name: name.into(),
-            inverse_a: inverse_a(&[first, second]),
-            integer_m: integer_m(&[first, second]),
+            power: segment_powers(&[first, second]),
             segments: vec![first, second],
             knee_cycles: Some(knee_cycles),
             endurance_limit_pa: None,
@@ -236,10 +252,11 @@ impl SnCurve {
         self.knee_cycles
     }
 
-    /// The segment that applies to the (thickness-corrected) range `s_pa`.
+    /// The segment that applies to the (thickness-corrected) range `s_pa` > 0: the second
+    /// below the knee range (a one-slope curve's knee range is 0, so always the first).
     #[inline]
     fn segment_index(&self, s_pa: f64) -> usize {
-        usize::from(self.segments.len() > 1 && s_pa < self.knee_range_pa)
+        usize::from(s_pa < self.knee_range_pa)
     }
 
     /// Cycles to failure at the (already SCF- and mean-corrected) stress range `range_pa`:
@@ -267,13 +284,13 @@ impl SnCurve {
         if !s.is_finite() {
             return f64::INFINITY;
         }
-        let i = self.segment_index(s);
+        let segment = &self.power[self.segment_index(s)];
         let s_mpa = s / PA_PER_MPA;
-        let power = match self.integer_m[i] {
+        let power = match segment.integer_m {
             Some(m) => integer_power(s_mpa, m),
-            None => s_mpa.powf(self.segments[i].m),
+            None => s_mpa.powf(segment.m),
         };
-        count * power * self.inverse_a[i]
+        count * power * segment.inverse_a
     }
 }
 
