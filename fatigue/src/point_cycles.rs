@@ -238,7 +238,23 @@ fn count_block(
     for c in own.corners.iter_mut() {
         c.resize(n + PAD, 0.0);
     }
+    // Every array cut to the block's n + PAD steps once, so that one test of a run's end
+    // against that length serves all nine slices of the run.
+    let len = n + PAD;
+    let (k1, k2, w, mean, friction) = (
+        &shared.k1[..len],
+        &shared.k2[..len],
+        &shared.w[..len],
+        &shared.mean[..len],
+        &own.friction[..len],
+    );
     let [c0, c1, c2, c3] = &mut own.corners;
+    let (c0, c1, c2, c3) = (
+        &mut c0[..len],
+        &mut c1[..len],
+        &mut c2[..len],
+        &mut c3[..len],
+    );
     for run in &shared.runs {
         // To a whole number of lanes (see PAD): at most PAD steps past the run's end.
         let r = run.start..run.start + (run.end - run.start).next_multiple_of(LANES);
@@ -246,11 +262,11 @@ fn count_block(
             (m.local_per_curvature(run.lo), m.local_per_curvature(run.hi)),
             sign,
             RunInputs {
-                k1: &shared.k1[r.clone()],
-                k2: &shared.k2[r.clone()],
-                w: &shared.w[r.clone()],
-                mean: &shared.mean[r.clone()],
-                friction: &own.friction[r.clone()],
+                k1: &k1[r.clone()],
+                k2: &k2[r.clone()],
+                w: &w[r.clone()],
+                mean: &mean[r.clone()],
+                friction: &friction[r.clone()],
             },
             [
                 &mut c0[r.clone()],
