@@ -74,8 +74,12 @@ impl TurningPoints {
     /// continues, a NaN never does). That test runs on 8 samples at once, without a
     /// branch (two 4-lane vector subtractions, products and compares read straight from the
     /// slice: x_i and x_{i−1} are the slice at two offsets); a chunk where every sample
-    /// continues is one excursion. In the others ([`turning_points_of_lanes`]) the turning
-    /// points are read off lane masks, 4 samples at a time.
+    /// continues is one excursion. The others go by halves of 4 samples
+    /// ([`turning_points_of_lanes`]): a half that continues is passed over after one more
+    /// vector test, a half that holds a turning point is walked sample by sample.
+    /// (Lane masks of the turning points, read off vector compares, were tried: the
+    /// compiler builds them from scalar compares, and shares the chunk test's reads with
+    /// them, which made both slower than this.)
     #[inline(always)]
     pub fn push_slice(&mut self, xs: &[f64], mut emit: impl FnMut(f64)) {
         let mut rest = xs;
@@ -96,11 +100,11 @@ impl TurningPoints {
             emit(self.candidate);
             direction = -direction;
         }
-        // Then sample i against sample i − 1 of the slice: chunk c is the window
-        // rest[i − 1 ..= i + CHUNK − 1], i = 1 + c·CHUNK.
-        let mut i = 1;
-        while let Some(window) = rest.get(i - 1..i + CHUNK) {
-            let window: &[f64; CHUNK + 1] = window.try_into().expect("a window of CHUNK + 1");
+        // Then each sample against the one before it, a chunk at a time: the window of
+        // CHUNK + 1 samples at the head of `tail` (its first is the sample before the chunk),
+        // `tail` moving on by CHUNK.
+        let mut tail = rest;
+        while let Some((window, _)) = tail.split_first_chunk::<{ CHUNK + 1 }>() {
             let mut all = true;
             for k in 0..CHUNK {
                 all &= continues(window[k + 1] - window[k], direction);
@@ -113,9 +117,9 @@ impl TurningPoints {
                 turning_points_of_lanes(lo, &mut direction, &mut emit);
                 turning_points_of_lanes(hi, &mut direction, &mut emit);
             }
-            i += CHUNK;
+            tail = &tail[CHUNK..];
         }
-        for w in rest[i - 1..].windows(2) {
+        for w in tail.windows(2) {
             if !continues(w[1] - w[0], direction) {
                 emit(w[0]);
                 direction = -direction;
@@ -152,42 +156,30 @@ const _: () = assert!(CHUNK == 2 * LANES);
 /// The turning points among the samples `w[1..]`, each tested against the sample before
 /// it, under the excursion's `direction` (flipped at each one); `emit` gets each in order.
 ///
-/// With m = (w[k+1] − w[k])·direction, sample k + 1 fails the continuation test under the
-/// direction under way when `!(m ≥ 0)` and under the flipped one when `!(m ≤ 0)` (m·(−1)
-/// is exactly −m; a NaN fails both). Both are lane masks, one bit per sample, formed by
-/// vector compares; the walk takes the first failing sample under the direction under way
-/// (the sample before it is the turning point), flips the direction and goes on under the
-/// other mask from the next sample.
+/// With m = (w[k+1] − w[k])·direction, formed as a − b of the window read at offsets
+/// chosen by the direction (w[k+1] − w[k] rising, w[k] − w[k+1] falling: x − y = −(y − x)
+/// exactly, and a zero's sign does not change a test against 0), the lanes are first
+/// tested together, branch-free; only when one of them fails are they walked one by one.
+/// The run-time offsets keep these reads apart from the chunk test's, which the compiler
+/// would otherwise share with it and then vectorise both worse.
 #[inline(always)]
 fn turning_points_of_lanes(w: &[f64; LANES + 1], direction: &mut f64, emit: &mut impl FnMut(f64)) {
-    let m: [f64; LANES] = std::array::from_fn(|k| (w[k + 1] - w[k]) * *direction);
-    let mut fails = lane_bits(&m, |v| v < 0.0 || v.is_nan());
-    if fails == 0 {
+    let (sa, sb) = if *direction > 0.0 { (1, 0) } else { (0, 1) };
+    let a: &[f64; LANES] = w[sa..sa + LANES].try_into().expect("LANES samples");
+    let b: &[f64; LANES] = w[sb..sb + LANES].try_into().expect("LANES samples");
+    let mut all = true;
+    for k in 0..LANES {
+        all &= a[k] - b[k] >= 0.0;
+    }
+    if all {
         return;
     }
-    let mut flipped = lane_bits(&m, |v| v > 0.0 || v.is_nan());
-    loop {
-        let k = fails.trailing_zeros();
-        emit(w[k as usize]);
-        *direction = -*direction;
-        std::mem::swap(&mut fails, &mut flipped);
-        // Samples k + 1.. only (k ≤ 3, so the shift is in range).
-        fails &= u32::MAX << (k + 1);
-        if fails == 0 {
-            return;
+    for k in 0..LANES {
+        if !continues(w[k + 1] - w[k], *direction) {
+            emit(w[k]);
+            *direction = -*direction;
         }
     }
-}
-
-/// Bit k set when `test(m[k])`: written lane by lane, the form that the compiler turns
-/// into one vector compare and a move-mask.
-#[inline(always)]
-fn lane_bits(m: &[f64; LANES], test: impl Fn(f64) -> bool) -> u32 {
-    let mut bits = 0;
-    for (k, &v) in m.iter().enumerate() {
-        bits |= u32::from(test(v)) << k;
-    }
-    bits
 }
 
 /// Streaming ASTM E1049-85 §5.4.4 rainflow counter over a sampled history.
@@ -515,13 +507,13 @@ mod tests {
         }
     }
 
-    /// The lane masks of a chunk that holds turning points ([`turning_points_of_lanes`]):
-    /// every one of the 2⁸ patterns of direction changes inside a chunk of 8 samples (so
-    /// turning points in every lane of both 4-lane halves, at a half's first lane, whose
-    /// turning point is the sample before the half, and several in one half), each with
+    /// The walk of a chunk that holds turning points ([`turning_points_of_lanes`]): every
+    /// one of the 2⁸ patterns of direction changes inside a chunk of 8 samples (so turning
+    /// points in every lane of both 4-lane halves, at a half's first lane, whose turning
+    /// point is the sample before the half, and several in one half), each with
     /// plateaus (zero steps) and, in one variant, a NaN, fed in slices of every length 1–19
     /// (every alignment of chunks to the history): the cycles of `push` one by one, bit for
-    /// bit. A wrong lane, mask or shift in the walk makes a pattern fail.
+    /// bit. A wrong lane, offset or direction in the walk makes a pattern fail.
     #[test]
     fn push_slice_is_push_for_every_turning_point_pattern_in_a_chunk() {
         for pattern in 0u32..256 {
