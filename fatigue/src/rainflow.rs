@@ -70,16 +70,16 @@ impl TurningPoints {
     /// one, with the excursion's state kept in registers over the slice.
     ///
     /// Once the direction is known the candidate is always the previous sample, so sample
-    /// i continues the excursion exactly when m = (x_i − x_{i−1})·direction ≥ 0 (a plateau
-    /// continues, a NaN never does). That test runs on 8 samples at once, without a
-    /// branch (two 4-lane vector subtractions, products and compares read straight from the
-    /// slice: x_i and x_{i−1} are the slice at two offsets); a chunk where every sample
-    /// continues is one excursion. The others go by halves of 4 samples
-    /// ([`turning_points_of_lanes`]): a half that continues is passed over after one more
-    /// vector test, a half that holds a turning point is walked sample by sample.
+    /// i continues the excursion exactly when (x_i − x_{i−1})·direction ≥ 0 (a plateau
+    /// continues, a NaN never does), i.e. when x_i − x_{i−1} ≥ 0 rising and
+    /// x_{i−1} − x_i ≥ 0 falling: the slice read at two offsets that the direction
+    /// chooses. That test runs on 8 samples at once, without a branch ([`all_ahead`]: two
+    /// 4-lane vector subtractions and compares); a chunk where every sample continues is
+    /// one excursion. The others go by halves of 4 samples ([`turning_points_of_window`]):
+    /// a half that continues is passed over after one more vector test, a half that holds
+    /// a turning point is walked sample by sample.
     /// (Lane masks of the turning points, read off vector compares, were tried: the
-    /// compiler builds them from scalar compares, and shares the chunk test's reads with
-    /// them, which made both slower than this.)
+    /// compiler builds them from scalar compares, which made it slower than this.)
     #[inline(always)]
     pub fn push_slice(&mut self, xs: &[f64], mut emit: impl FnMut(f64)) {
         let mut rest = xs;
@@ -91,42 +91,40 @@ impl TurningPoints {
             self.push(x, &mut emit);
             rest = tail;
         }
-        let Some((&first, _)) = rest.split_first() else {
+        if self.direction.is_nan() {
+            // A history that starts with a NaN has no direction: every sample is a turning
+            // point (the general rule, which the offsets below cannot express).
+            for &x in rest {
+                self.push(x, &mut emit);
+            }
+            return;
+        }
+        let Some(&last) = rest.last() else {
             return;
         };
-        let mut direction = self.direction;
-        // The first sample against the candidate (the last sample of the previous slice).
-        if !continues(first - self.candidate, direction) {
-            emit(self.candidate);
-            direction = -direction;
-        }
-        // Then each sample against the one before it, a chunk at a time: the window of
+        // The direction (±1 from here on) as `falling` (0 rising, 1 falling), an offset: sample k + 1 of a
+        // window w continues when w[k + 1 − falling] − w[k + falling] ≥ 0, which is
+        // (w[k+1] − w[k])·direction ≥ 0 (x − y = −(y − x) exactly; a zero's sign does not
+        // change the test). Held in an integer register, it survives the calls of `emit`.
+        let mut falling = usize::from(self.direction < 0.0);
+        // The first sample against the candidate (the last sample of the previous slice),
+        // then each sample against the one before it, a chunk at a time: the window of
         // CHUNK + 1 samples at the head of `tail` (its first is the sample before the chunk),
         // `tail` moving on by CHUNK.
+        turning_points_of_window::<1>(&[self.candidate, rest[0]], &mut falling, &mut emit);
         let mut tail = rest;
         while let Some((window, _)) = tail.split_first_chunk::<{ CHUNK + 1 }>() {
-            let mut all = true;
-            for k in 0..CHUNK {
-                all &= continues(window[k + 1] - window[k], direction);
-            }
-            if !all {
-                let (lo, hi): (&[f64; LANES + 1], &[f64; LANES + 1]) = (
-                    window[..=LANES].try_into().expect("the first lanes"),
-                    window[LANES..].try_into().expect("the last lanes"),
-                );
-                turning_points_of_lanes(lo, &mut direction, &mut emit);
-                turning_points_of_lanes(hi, &mut direction, &mut emit);
+            if !all_ahead::<CHUNK>(window, falling) {
+                turning_points_of_window::<LANES>(&window[..=LANES], &mut falling, &mut emit);
+                turning_points_of_window::<LANES>(&window[LANES..], &mut falling, &mut emit);
             }
             tail = &tail[CHUNK..];
         }
         for w in tail.windows(2) {
-            if !continues(w[1] - w[0], direction) {
-                emit(w[0]);
-                direction = -direction;
-            }
+            turning_points_of_window::<1>(w, &mut falling, &mut emit);
         }
-        self.candidate = rest[rest.len() - 1];
-        self.direction = direction;
+        self.candidate = last;
+        self.direction = if falling == 1 { -1.0 } else { 1.0 };
     }
 
     /// End of the history: the last excursion's extreme is a turning point.
@@ -138,14 +136,6 @@ impl TurningPoints {
     }
 }
 
-/// Whether a sample whose difference from the sample before it is `d` continues the
-/// excursion under way in `direction`: d·direction ≥ 0 (a plateau continues, a NaN never
-/// does).
-#[inline(always)]
-fn continues(d: f64, direction: f64) -> bool {
-    d * direction >= 0.0
-}
-
 /// Samples whose continuation test [`TurningPoints::push_slice`] makes at once.
 const CHUNK: usize = 8;
 
@@ -153,31 +143,46 @@ const CHUNK: usize = 8;
 const LANES: usize = 4;
 const _: () = assert!(CHUNK == 2 * LANES);
 
-/// The turning points among the samples `w[1..]`, each tested against the sample before
-/// it, under the excursion's `direction` (flipped at each one); `emit` gets each in order.
-///
-/// With m = (w[k+1] − w[k])·direction, formed as a − b of the window read at offsets
-/// chosen by the direction (w[k+1] − w[k] rising, w[k] − w[k+1] falling: x − y = −(y − x)
-/// exactly, and a zero's sign does not change a test against 0), the lanes are first
-/// tested together, branch-free; only when one of them fails are they walked one by one.
-/// The run-time offsets keep these reads apart from the chunk test's, which the compiler
-/// would otherwise share with it and then vectorise both worse.
+/// Whether a sample continues the excursion: with (a, b) its pair (later, earlier) rising
+/// and (earlier, later) falling, a − b ≥ 0.
 #[inline(always)]
-fn turning_points_of_lanes(w: &[f64; LANES + 1], direction: &mut f64, emit: &mut impl FnMut(f64)) {
-    let (sa, sb) = if *direction > 0.0 { (1, 0) } else { (0, 1) };
-    let a: &[f64; LANES] = w[sa..sa + LANES].try_into().expect("LANES samples");
-    let b: &[f64; LANES] = w[sb..sb + LANES].try_into().expect("LANES samples");
+fn ahead(a: f64, b: f64) -> bool {
+    a - b >= 0.0
+}
+
+/// Whether each of the `N` samples `w[1..=N]` continues the excursion (`falling` as in
+/// [`TurningPoints::push_slice`]), against the sample before it: [`ahead`] of the window
+/// read at the two offsets that `falling` chooses, combined without a branch (vector
+/// subtractions and compares).
+#[inline(always)]
+fn all_ahead<const N: usize>(w: &[f64], falling: usize) -> bool {
+    let a: &[f64; N] = w[1 - falling..][..N].try_into().expect("N samples");
+    let b: &[f64; N] = w[falling..][..N].try_into().expect("N samples");
     let mut all = true;
-    for k in 0..LANES {
-        all &= a[k] - b[k] >= 0.0;
+    for k in 0..N {
+        all &= ahead(a[k], b[k]);
     }
-    if all {
+    all
+}
+
+/// The turning points among the `N` samples `w[1..=N]`, each tested against the sample
+/// before it, under the excursion's direction `falling` (flipped at each one); `emit` gets
+/// each in order. The samples are first tested together ([`all_ahead`]); only when one of
+/// them fails are they walked one by one.
+#[inline(always)]
+fn turning_points_of_window<const N: usize>(
+    w: &[f64],
+    falling: &mut usize,
+    emit: &mut impl FnMut(f64),
+) {
+    let w: &[f64] = &w[..=N];
+    if all_ahead::<N>(w, *falling) {
         return;
     }
-    for k in 0..LANES {
-        if !continues(w[k + 1] - w[k], *direction) {
+    for k in 0..N {
+        if !ahead(w[k + 1 - *falling], w[k + *falling]) {
             emit(w[k]);
-            *direction = -*direction;
+            *falling ^= 1;
         }
     }
 }
@@ -507,7 +512,7 @@ mod tests {
         }
     }
 
-    /// The walk of a chunk that holds turning points ([`turning_points_of_lanes`]): every
+    /// The walk of a chunk that holds turning points ([`turning_points_of_window`]): every
     /// one of the 2⁸ patterns of direction changes inside a chunk of 8 samples (so turning
     /// points in every lane of both 4-lane halves, at a half's first lane, whose turning
     /// point is the sample before the half, and several in one half), each with
