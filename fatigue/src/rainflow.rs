@@ -237,8 +237,24 @@ fn half(a: f64, b: f64) -> Cycle {
 }
 
 /// Steps 1–5 of ASTM E1049-85 §5.4.4 for one new turning point.
-#[inline]
+///
+/// The common case, X < Y at once (no cycle closes: the point is pushed), is tested here,
+/// with the same X and Y as the first pass of [`reduce_with`]; that one, out of line, does
+/// the rest.
+#[inline(always)]
 fn push_turning_point(stack: &mut Vec<f64>, tp: f64, sink: &mut impl FnMut(Cycle)) {
+    if let [.., below, top] = stack[..] {
+        if (tp - top).abs() < (top - below).abs() {
+            stack.push(tp);
+            return;
+        }
+    }
+    reduce_with(stack, tp, sink);
+}
+
+/// [`push_turning_point`] in full: push, then count while X ≥ Y.
+#[inline(never)]
+fn reduce_with(stack: &mut Vec<f64>, tp: f64, sink: &mut impl FnMut(Cycle)) {
     stack.push(tp);
     while stack.len() >= 3 {
         let n = stack.len();
