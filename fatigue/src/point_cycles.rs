@@ -63,14 +63,11 @@ impl SharedBlock {
     }
 }
 
-/// Lanes of the vectorised corner loop (4 doubles with AVX2).
-const LANES: usize = 4;
-
-/// [`LANES`] less one: each run's corner loop runs to a whole number of lanes, past the
-/// run's end into the next run's first steps (which that run then writes again, its own
-/// values last) or into this padding at the end of the block, so that no run ends in a
-/// scalar remainder loop.
-const PAD: usize = LANES - 1;
+/// Lanes of the vectorised corner loop (4 doubles with AVX2), less one: each run's corner
+/// loop runs to a whole number of lanes, past the run's end into the next run's first
+/// steps (which that run then writes again, its own values last) or into this padding at
+/// the end of the block, so that no run ends in a scalar remainder loop.
+const PAD: usize = 3;
 
 /// A point's own per-step arrays of a block: its driving curvature, its friction stress,
 /// and the stress at each of its four corners.
@@ -280,6 +277,9 @@ fn count_block(
         r.push_slice(&corner[..n], |cy| sink(c, cy));
     }
 }
+
+/// Lanes of the vectorised corner loop (4 doubles with AVX2): [`PAD`] + 1.
+const LANES: usize = PAD + 1;
 
 /// The per-step inputs of one run of steps (all of one length).
 struct RunInputs<'a> {
