@@ -102,10 +102,11 @@ impl TurningPoints {
         let Some(&last) = rest.last() else {
             return;
         };
-        // The direction (±1 from here on) as `falling` (0 rising, 1 falling), an offset: sample k + 1 of a
-        // window w continues when w[k + 1 − falling] − w[k + falling] ≥ 0, which is
-        // (w[k+1] − w[k])·direction ≥ 0 (x − y = −(y − x) exactly; a zero's sign does not
-        // change the test). Held in an integer register, it survives the calls of `emit`.
+        // The direction (±1 from here on) as `falling` (0 rising, 1 falling), an offset:
+        // sample k + 1 of a window w continues when w[k + 1 − falling] − w[k + falling] ≥ 0,
+        // which is (w[k+1] − w[k])·direction ≥ 0 (x − y = −(y − x) exactly; a zero's sign
+        // does not change the test). Held in an integer register, it survives the calls of
+        // `emit`.
         let mut falling = usize::from(self.direction < 0.0);
         // The first sample against the candidate (the last sample of the previous slice),
         // then each sample against the one before it, a chunk at a time: the window of
