@@ -68,6 +68,18 @@ impl TurningPoints {
 
     /// Feed the samples `xs` in order: the same turning points as [`Self::push`] one by
     /// one, with the excursion's state kept in registers over the slice.
+    ///
+    /// Once the direction is known the candidate is always the previous sample, so sample
+    /// i continues the excursion exactly when (x_i − x_{i−1})·direction ≥ 0 (a plateau
+    /// continues, a NaN never does), i.e. when x_i − x_{i−1} ≥ 0 rising and
+    /// x_{i−1} − x_i ≥ 0 falling: the slice read at two offsets that the direction
+    /// chooses. That test runs on 8 samples at once, without a branch ([`all_ahead`]: two
+    /// 4-lane vector subtractions and compares); a chunk where every sample continues is
+    /// one excursion. The others go by halves of 4 samples ([`turning_points_of_window`]):
+    /// a half that continues is passed over after one more vector test, a half that holds
+    /// a turning point is walked sample by sample.
+    /// (Lane masks of the turning points, read off vector compares, were tried: the
+    /// compiler builds them from scalar compares, which made it slower than this.)
     #[inline(always)]
     pub fn push_slice(&mut self, xs: &[f64], mut emit: impl FnMut(f64)) {
         let mut rest = xs;
@@ -79,58 +91,41 @@ impl TurningPoints {
             self.push(x, &mut emit);
             rest = tail;
         }
-        let (mut candidate, mut direction) = (self.candidate, self.direction);
-        // The candidate is always the previous sample, so a sample continues the excursion
-        // exactly when its difference from the sample before it, times the direction, is
-        // ≥ 0 (a plateau continues, a NaN never does). Tested for CHUNK samples at once,
-        // without a branch: a chunk where every sample continues is one excursion. In the
-        // others each turning point is read off the masks of the samples that would not
-        // continue ([`failure_masks`]): the first failing sample under the direction under way ends the excursion
-        // (the sample before it is the turning point) and the direction flips; under the
-        // flipped direction a sample fails when −m ≥ 0 fails, i.e. when m ≤ 0 fails
-        // (m·(−1) is exactly −m), so both masks come from the same products.
-        const CHUNK: usize = 8;
-        let mut chunks = rest.chunks_exact(CHUNK);
-        for chunk in &mut chunks {
-            let mut m = [0.0; CHUNK];
-            m[0] = (chunk[0] - candidate) * direction;
-            for k in 1..CHUNK {
-                m[k] = (chunk[k] - chunk[k - 1]) * direction;
+        if self.direction.is_nan() {
+            // A history that starts with a NaN has no direction: every sample is a turning
+            // point (the general rule, which the offsets below cannot express).
+            for &x in rest {
+                self.push(x, &mut emit);
             }
-            let mut continues = true;
-            for &v in &m {
-                continues &= v >= 0.0;
-            }
-            if !continues {
-                let (mut now, mut other) = failure_masks(&m);
-                // The samples not yet walked: bytes `from..` (a mask of them, shifted out).
-                let mut rest_mask = u64::MAX;
-                loop {
-                    let pending = now & rest_mask;
-                    if pending == 0 {
-                        break;
-                    }
-                    let k = (pending.trailing_zeros() / 8) as usize;
-                    emit(if k == 0 { candidate } else { chunk[k - 1] });
-                    direction = -direction;
-                    std::mem::swap(&mut now, &mut other);
-                    // Bytes k + 1.. (none after the last byte: checked_shl of 64 is None).
-                    rest_mask = u64::MAX.checked_shl(8 * (k as u32 + 1)).unwrap_or(0);
-                }
-            }
-            candidate = chunk[CHUNK - 1];
+            return;
         }
-        for &x in chunks.remainder() {
-            if (x - candidate) * direction >= 0.0 {
-                candidate = x;
-                continue;
+        let Some(&last) = rest.last() else {
+            return;
+        };
+        // The direction (±1 from here on) as `falling` (0 rising, 1 falling), an offset:
+        // sample k + 1 of a window w continues when w[k + 1 − falling] − w[k + falling] ≥ 0,
+        // which is (w[k+1] − w[k])·direction ≥ 0 (x − y = −(y − x) exactly; a zero's sign
+        // does not change the test). Held in an integer register, it survives the calls of
+        // `emit`.
+        let mut falling = usize::from(self.direction < 0.0);
+        // The first sample against the candidate (the last sample of the previous slice),
+        // then each sample against the one before it, a chunk at a time: the window of
+        // CHUNK + 1 samples at the head of `tail` (its first is the sample before the chunk),
+        // `tail` moving on by CHUNK.
+        turning_points_of_window::<1>(&[self.candidate, rest[0]], &mut falling, &mut emit);
+        let mut tail = rest;
+        while let Some((window, _)) = tail.split_first_chunk::<{ CHUNK + 1 }>() {
+            if !all_ahead::<CHUNK>(window, falling) {
+                turning_points_of_window::<LANES>(&window[..=LANES], &mut falling, &mut emit);
+                turning_points_of_window::<LANES>(&window[LANES..], &mut falling, &mut emit);
             }
-            emit(candidate);
-            direction = -direction;
-            candidate = x;
+            tail = &tail[CHUNK..];
         }
-        self.candidate = candidate;
-        self.direction = direction;
+        for w in tail.windows(2) {
+            turning_points_of_window::<1>(w, &mut falling, &mut emit);
+        }
+        self.candidate = last;
+        self.direction = if falling == 1 { -1.0 } else { 1.0 };
     }
 
     /// End of the history: the last excursion's extreme is a turning point.
@@ -142,15 +137,55 @@ impl TurningPoints {
     }
 }
 
-/// The masks of the samples of a chunk whose products m = difference × direction fail the
-/// continuation test under the direction under way, `!(m ≥ 0)`, and under the flipped one,
-/// `!(m ≤ 0)`: byte k is 1 when sample k fails (a NaN fails both), a layout the compiler
-/// builds from vector compares with packs, no branch and no per-sample bit shifting.
+/// Samples whose continuation test [`TurningPoints::push_slice`] makes at once.
+const CHUNK: usize = 8;
+
+/// Lanes of a vector of doubles (AVX2): the unit in which a chunk's turning points are found.
+const LANES: usize = 4;
+const _: () = assert!(CHUNK == 2 * LANES);
+
+/// Whether a sample continues the excursion: with (a, b) its pair (later, earlier) rising
+/// and (earlier, later) falling, a − b ≥ 0.
 #[inline(always)]
-fn failure_masks(m: &[f64; 8]) -> (u64, u64) {
-    let now: [u8; 8] = std::array::from_fn(|k| u8::from(m[k] < 0.0 || m[k].is_nan()));
-    let other: [u8; 8] = std::array::from_fn(|k| u8::from(m[k] > 0.0 || m[k].is_nan()));
-    (u64::from_le_bytes(now), u64::from_le_bytes(other))
+fn ahead(a: f64, b: f64) -> bool {
+    a - b >= 0.0
+}
+
+/// Whether each of the `N` samples `w[1..=N]` continues the excursion (`falling` as in
+/// [`TurningPoints::push_slice`]), against the sample before it: [`ahead`] of the window
+/// read at the two offsets that `falling` chooses, combined without a branch (vector
+/// subtractions and compares).
+#[inline(always)]
+fn all_ahead<const N: usize>(w: &[f64], falling: usize) -> bool {
+    let a: &[f64; N] = w[1 - falling..][..N].try_into().expect("N samples");
+    let b: &[f64; N] = w[falling..][..N].try_into().expect("N samples");
+    let mut all = true;
+    for k in 0..N {
+        all &= ahead(a[k], b[k]);
+    }
+    all
+}
+
+/// The turning points among the `N` samples `w[1..=N]`, each tested against the sample
+/// before it, under the excursion's direction `falling` (flipped at each one); `emit` gets
+/// each in order. The samples are first tested together ([`all_ahead`]); only when one of
+/// them fails are they walked one by one.
+#[inline(always)]
+fn turning_points_of_window<const N: usize>(
+    w: &[f64],
+    falling: &mut usize,
+    emit: &mut impl FnMut(f64),
+) {
+    let w: &[f64] = &w[..=N];
+    if all_ahead::<N>(w, *falling) {
+        return;
+    }
+    for k in 0..N {
+        if !ahead(w[k + 1 - *falling], w[k + *falling]) {
+            emit(w[k]);
+            *falling ^= 1;
+        }
+    }
 }
 
 /// Streaming ASTM E1049-85 §5.4.4 rainflow counter over a sampled history.
@@ -203,8 +238,24 @@ fn half(a: f64, b: f64) -> Cycle {
 }
 
 /// Steps 1–5 of ASTM E1049-85 §5.4.4 for one new turning point.
-#[inline]
+///
+/// The common case, X < Y at once (no cycle closes: the point is pushed), is tested here,
+/// with the same X and Y as the first pass of [`reduce_with`]; that one, out of line, does
+/// the rest.
+#[inline(always)]
 fn push_turning_point(stack: &mut Vec<f64>, tp: f64, sink: &mut impl FnMut(Cycle)) {
+    if let [.., below, top] = stack[..] {
+        if (tp - top).abs() < (top - below).abs() {
+            stack.push(tp);
+            return;
+        }
+    }
+    reduce_with(stack, tp, sink);
+}
+
+/// [`push_turning_point`] in full: push, then count while X ≥ Y.
+#[inline(never)]
+fn reduce_with(stack: &mut Vec<f64>, tp: f64, sink: &mut impl FnMut(Cycle)) {
     stack.push(tp);
     while stack.len() >= 3 {
         let n = stack.len();
@@ -474,6 +525,62 @@ mod tests {
                     (g.range.to_bits(), g.mean.to_bits(), g.count),
                     (w.range.to_bits(), w.mean.to_bits(), w.count)
                 );
+            }
+        }
+    }
+
+    /// The walk of a chunk that holds turning points ([`turning_points_of_window`]): every
+    /// one of the 2⁸ patterns of direction changes inside a chunk of 8 samples (so turning
+    /// points in every lane of both 4-lane halves, at a half's first lane, whose turning
+    /// point is the sample before the half, and several in one half), each with
+    /// plateaus (zero steps) and, in one variant, a NaN, fed in slices of every length 1–19
+    /// (every alignment of chunks to the history): the cycles of `push` one by one, bit for
+    /// bit. A wrong lane, offset or direction in the walk makes a pattern fail.
+    #[test]
+    fn push_slice_is_push_for_every_turning_point_pattern_in_a_chunk() {
+        for pattern in 0u32..256 {
+            for variant in 0..3 {
+                // A rising start, then three chunks whose steps flip sign where the
+                // pattern's bits are set (steps of uneven size, some of them zero).
+                let mut history = vec![0.0, 1.0];
+                let mut step = 1.0;
+                for i in 0..24 {
+                    if pattern >> (i % 8) & 1 == 1 {
+                        step = -step;
+                    }
+                    let size = match (variant, i % 5) {
+                        (1, 2) => 0.0,
+                        _ => 1.0 + (i % 3) as f64 * 0.25,
+                    };
+                    history.push(history[history.len() - 1] + step * size);
+                }
+                if variant == 2 {
+                    history[2 + (pattern as usize % 24)] = f64::NAN;
+                }
+                let mut want = Vec::new();
+                let mut one = Rainflow::new();
+                for &x in &history {
+                    one.push(x, |c| want.push(c));
+                }
+                one.finish(|c| want.push(c));
+                for len in 1..20 {
+                    let mut got = Vec::new();
+                    let mut sliced = Rainflow::new();
+                    for slice in history.chunks(len) {
+                        sliced.push_slice(slice, |c| got.push(c));
+                    }
+                    sliced.finish(|c| got.push(c));
+                    let bits = |v: &[Cycle]| -> Vec<(u64, u64, f64)> {
+                        v.iter()
+                            .map(|c| (c.range.to_bits(), c.mean.to_bits(), c.count))
+                            .collect()
+                    };
+                    assert_eq!(
+                        bits(&got),
+                        bits(&want),
+                        "pattern {pattern:08b}, variant {variant}, slices of {len}"
+                    );
+                }
             }
         }
     }
