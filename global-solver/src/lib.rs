@@ -57,6 +57,7 @@ pub mod section_law {
 pub mod line_model {
     pub use crate::fem::assembly::{assemble, Assembly};
     pub use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+    pub use crate::fem::evaluation::Want;
     pub use crate::fem::line_model::{build_line_model, frame_from_axis};
     pub use crate::fem::state::{ElementState, LineState, StateStore, GAUSS_POINTS};
     pub use crate::fem::stress_free_shape::{lay_along, CurveError, SplineCurve};

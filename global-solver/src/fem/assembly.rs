@@ -6,6 +6,7 @@ use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::element::{
     element_response, element_response_into, ElementResponse, SectionForces,
 };
+use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::fem::state::{ElementState, LineState, NodeState, StateStore};
 use crate::loads::seabed::{
@@ -30,7 +31,11 @@ pub struct Assembly {
     /// The seabed's external force on the line alone (normal contact and friction), per DOF
     /// (N, N·m), as it entered `residual` (with the opposite sign).
     pub seabed_force: Vec<f64>,
+    /// `∂residual/∂q`: current only when `evaluated` is [`Want::Tangent`].
     pub tangent: LineMatrix,
+    /// What the last evaluation into this assembly computed ([`Want::Residual`]: the
+    /// tangent is that of an earlier evaluation, stale).
+    pub evaluated: Want,
     pub sections: Vec<SectionForces>,
     /// Global frames `[r₁ r₂ r₃]` of the elements (to express local moments globally).
     pub frames: Vec<nalgebra::Matrix3<f64>>,
@@ -66,6 +71,7 @@ impl Assembly {
             internal_force: vec![0.0; n],
             seabed_force: vec![0.0; n],
             tangent: LineMatrix::new(n),
+            evaluated: Want::Tangent,
             sections: Vec::with_capacity(line.elements.len()),
             frames: Vec::with_capacity(line.elements.len()),
             chord_length_m: Vec::with_capacity(line.elements.len()),
@@ -109,34 +115,64 @@ pub fn assemble(
     loads: &[&dyn ElementLoad],
     out: &mut Assembly,
 ) {
+    assemble_for(
+        Want::Tangent,
+        line,
+        config,
+        state,
+        point_load_factors,
+        loads,
+        out,
+    );
+}
+
+/// [`assemble`] of what `want` asks for: with [`Want::Residual`] every force term as
+/// [`assemble`] computes it (same numbers, same order, the same trial history written) and
+/// no tangent term (`out.tangent` is left stale, `out.evaluated` says so). The end springs
+/// still add their (cheap) tangent terms into the stale tangent.
+pub fn assemble_for(
+    want: Want,
+    line: &LineModel,
+    config: &Configuration,
+    state: &mut LineState,
+    point_load_factors: &[f64],
+    loads: &[&dyn ElementLoad],
+    out: &mut Assembly,
+) {
+    out.evaluated = want;
     out.residual.iter_mut().for_each(|x| *x = 0.0);
     let n = out.residual.len();
     for v in [&mut out.internal_force, &mut out.seabed_force] {
         v.clear();
         v.resize(n, 0.0);
     }
-    out.tangent.clear();
+    if want.tangent() {
+        out.tangent.clear();
+    }
     out.sections.clear();
     out.frames.clear();
     out.chord_length_m.clear();
     let mut scales = Scales::default();
     let parallel = line.elements.len() >= PARALLEL_MIN_ELEMENTS && rayon::current_num_threads() > 1;
-    add_elements(line, config, state, loads, parallel, out, &mut scales);
+    add_elements(line, config, state, loads, parallel, want, out, &mut scales);
     add_point_loads(line, point_load_factors, &mut out.residual, &mut scales);
-    add_supports(line, config, out);
-    add_seabed(line, config, state, out, &mut scales.force_n);
+    add_supports(line, config, want, out);
+    add_seabed(line, config, state, want, out, &mut scales.force_n);
     out.force_scale_n = scales.force_n;
     out.moment_scale_nm = scales.moment_nm;
 }
 
-/// Every element's internal force and tangent and its distributed loads, element by element
-/// (the responses of a chunk of elements computed in parallel when `parallel`).
+/// Every element's internal force and (as `want` asks) tangent and its distributed loads,
+/// element by element (the responses of a chunk of elements computed in parallel when
+/// `parallel`).
+#[allow(clippy::too_many_arguments)] // the assembly's inputs, each one thing
 fn add_elements(
     line: &LineModel,
     config: &Configuration,
     state: &mut LineState,
     loads: &[&dyn ElementLoad],
     parallel: bool,
+    want: Want,
     out: &mut Assembly,
     scales: &mut Scales,
 ) {
@@ -157,9 +193,10 @@ fn add_elements(
                 &line.elements[ei].local,
                 &committed.sections,
                 &mut trial.sections,
+                want,
                 &mut r,
             );
-            add_element(line, config, loads, ei, &r, out, scales);
+            add_element(line, config, loads, ei, &r, want, out, scales);
         }
         return;
     }
@@ -171,41 +208,58 @@ fn add_elements(
             .par_iter_mut()
             .zip(elements.committed[start..end].par_iter())
             .enumerate()
-            .map(|(k, (trial, committed))| element_at(line, config, start + k, committed, trial))
+            .map(|(k, (trial, committed))| {
+                element_at(line, config, start + k, committed, trial, want)
+            })
             .collect_into_vec(&mut buffer);
         for (k, r) in buffer.iter().enumerate() {
-            add_element(line, config, loads, start + k, r, out, scales);
+            add_element(line, config, loads, start + k, r, want, out, scales);
         }
     }
     out.element_buffer = ChunkBuffer(buffer);
 }
 
 /// The response of element `ei` in `config` (its section laws read `committed`, write
-/// `trial`).
+/// `trial`), with its tangent when `want` asks for it.
 fn element_at(
     line: &LineModel,
     config: &Configuration,
     ei: usize,
     committed: &ElementState,
     trial: &mut ElementState,
+    want: Want,
 ) -> ElementResponse {
     let nodes = line.element_nodes(config, ei);
-    element_response(
+    if want.tangent() {
+        return element_response(
+            &nodes,
+            &line.elements[ei].local,
+            &committed.sections,
+            &mut trial.sections,
+        );
+    }
+    let mut r = ElementResponse::blank();
+    element_response_into(
         &nodes,
         &line.elements[ei].local,
         &committed.sections,
         &mut trial.sections,
-    )
+        want,
+        &mut r,
+    );
+    r
 }
 
-/// Add element `ei`'s response `r` (force, tangent, section forces, frame) and then its
-/// distributed `loads` to the system.
+/// Add element `ei`'s response `r` (force, tangent when `want` asks, section forces, frame)
+/// and then its distributed `loads` to the system.
+#[allow(clippy::too_many_arguments)] // the element, its response and where it goes
 fn add_element(
     line: &LineModel,
     config: &Configuration,
     loads: &[&dyn ElementLoad],
     ei: usize,
     r: &ElementResponse,
+    want: Want,
     out: &mut Assembly,
     scales: &mut Scales,
 ) {
@@ -223,8 +277,10 @@ fn add_element(
             scales.moment_nm = scales.moment_nm.max(f[3 + k].abs());
         }
     }
-    out.tangent
-        .add_element(line.mesh.elements[ei].nodes, &r.tangent);
+    if want.tangent() {
+        out.tangent
+            .add_element(line.mesh.elements[ei].nodes, &r.tangent);
+    }
     out.sections
         .push(SectionForces::from_response(r, &line.elements[ei].local));
     out.frames.push(r.frame);
@@ -241,6 +297,9 @@ fn add_element(
                 let ga = dofs[a / 3] + a % 3;
                 out.residual[ga] -= c.force_n[a];
                 scales.force_n = scales.force_n.max(c.force_n[a].abs());
+            }
+            if !want.tangent() {
+                continue;
             }
             // −∂f/∂x on the translations, node block by node block.
             let d = &c.d_force_d_position;
@@ -272,28 +331,35 @@ fn add_point_loads(
     }
 }
 
-/// The supports: the twist regularisation of a free end, the springs on mechanisms and the
-/// end springs.
-fn add_supports(line: &LineModel, config: &Configuration, out: &mut Assembly) {
+/// The supports: the twist regularisation of a free end, the springs on mechanisms (tangent
+/// only: nothing to add for [`Want::Residual`]) and the end springs.
+fn add_supports(line: &LineModel, config: &Configuration, want: Want, out: &mut Assembly) {
+    if want.tangent() {
+        add_support_stiffness(line, &mut out.tangent);
+    }
+    for spring in line.ends.iter().filter_map(|e| e.springs.as_ref()) {
+        spring.assemble(config, &mut out.residual, &mut out.tangent);
+    }
+}
+
+/// The twist regularisation and the mechanism springs: stiffness only.
+fn add_support_stiffness(line: &LineModel, tangent: &mut LineMatrix) {
     if let Some((node, axis, k)) = line.twist_regularisation {
         let a: Vector3<f64> = axis;
         let o = 6 * node + 3;
         for i in 0..3 {
             for j in 0..3 {
-                out.tangent.add(o + i, o + j, k * a[i] * a[j]);
+                tangent.add(o + i, o + j, k * a[i] * a[j]);
             }
         }
     }
     for reg in &line.mechanisms {
         for i in 0..3 {
             for j in 0..3 {
-                out.tangent
+                tangent
                     .add(reg.first_dof + i, reg.first_dof + j, reg.stiffness[(i, j)]);
             }
         }
-    }
-    for spring in line.ends.iter().filter_map(|e| e.springs.as_ref()) {
-        spring.assemble(config, &mut out.residual, &mut out.tangent);
     }
 }
 
@@ -302,6 +368,7 @@ fn add_seabed(
     line: &LineModel,
     config: &Configuration,
     state: &mut LineState,
+    want: Want,
     out: &mut Assembly,
     force_scale_n: &mut f64,
 ) {
@@ -318,6 +385,7 @@ fn add_seabed(
         tangent: &mut out.tangent,
         nodes: &mut state.nodes,
         force_scale_n,
+        want,
     };
     assemble_line_seabed(
         &sb.surface,
@@ -383,6 +451,7 @@ struct SeabedSink<'a> {
     tangent: &'a mut LineMatrix,
     nodes: &'a mut StateStore<NodeState>,
     force_scale_n: &'a mut f64,
+    want: Want,
 }
 
 impl SeabedAssembly for SeabedSink<'_> {
@@ -403,9 +472,16 @@ impl SeabedAssembly for SeabedSink<'_> {
         col: (usize, NodeDofs),
         block: &Matrix3<f64>,
     ) {
+        if !self.want.tangent() {
+            return;
+        }
         let r = DOF_PER_NODE * row.0 + dof_offset(row.1);
         let c = DOF_PER_NODE * col.0 + dof_offset(col.1);
         self.tangent.add_block3(r, c, |i, j| -block[(i, j)]);
+    }
+
+    fn wants_tangent(&self) -> bool {
+        self.want.tangent()
     }
 
     fn committed_anchor(&self, node: usize) -> FrictionAnchor {

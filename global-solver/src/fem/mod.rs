@@ -2,12 +2,13 @@
 //! element ([`element`]) with its bending law ([`section_law`]), the mesh and the line model
 //! built from the input ([`mesh`], [`line_model`]), the configuration and history state
 //! ([`configuration`], [`state`]), a bend stiffener on the line ([`stiffener`]) and the global assembly of internal and external forces
-//! ([`assembly`]).
+//! ([`assembly`]), of the residual alone or with its tangent ([`evaluation`]).
 
 pub(crate) mod assembly;
 pub(crate) mod configuration;
 pub(crate) mod element;
 pub(crate) mod end_springs;
+pub(crate) mod evaluation;
 pub(crate) mod line_model;
 pub(crate) mod mesh;
 pub(crate) mod regularisation;

@@ -25,6 +25,7 @@ use super::spin_map::{
     b_transpose_k_b, b_transpose_times, subtract_skew_times_spin_map, Matrix9, SpinMap, Vector9,
 };
 use crate::fem::rotation::{inverse_tangent, inverse_tangent_and_derivative, log_map};
+use crate::fem::evaluation::Want;
 use crate::fem::section_law::SectionState;
 use crate::fem::state::GAUSS_POINTS;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3};
@@ -172,19 +173,21 @@ pub fn element_response(
     trial: &mut [SectionState; GAUSS_POINTS],
 ) -> ElementResponse {
     let mut r = ElementResponse::blank();
-    element_response_into(nodes, props, committed, trial, &mut r);
+    element_response_into(nodes, props, committed, trial, Want::Tangent, &mut r);
     r
 }
 
 /// [`element_response`] written into `r`, every field overwritten (the serial assembly
 /// reuses one response for all elements instead of building, zeroing and moving ≈ 1.8 kB per
 /// element): the co-rotated frame, the local response at its deformations, and the global
-/// force and tangent written in place.
+/// force and, when `want` asks for it, the tangent written in place ([`Want::Residual`]
+/// leaves `r.tangent` as it was; the force is the same bit for bit).
 pub fn element_response_into(
     nodes: &ElementNodes,
     props: &LocalProperties,
     committed: &[SectionState; GAUSS_POINTS],
     trial: &mut [SectionState; GAUSS_POINTS],
+    want: Want,
     r: &mut ElementResponse,
 ) {
     let frame = CorotatedFrame::new(nodes);
@@ -192,12 +195,15 @@ pub fn element_response_into(
     r.local = local_response(props, &dl, committed, trial);
     r.frame = frame.kin.rr;
     r.current_length_m = frame.kin.ln;
-    frame.write_global_force_and_tangent(
-        &r.local.force,
-        &r.local.tangent,
-        &mut r.force,
-        &mut r.tangent,
-    );
+    match want {
+        Want::Tangent => frame.write_global_force_and_tangent(
+            &r.local.force,
+            &r.local.tangent,
+            &mut r.force,
+            &mut r.tangent,
+        ),
+        Want::Residual => frame.write_global_force(&r.local.force, &mut r.force),
+    }
 }
 
 impl ElementResponse {
@@ -345,7 +351,21 @@ impl CorotatedFrame {
         let mut k_local = b_transpose_k_b(&g, &ka);
         self.add_chord_geometric_stiffness(&mut k_local, &g, &f_local, fa[0]);
         self.subtract_frame_spin_variation(&mut k_local, &g, &fa);
-        self.to_global(&f_local, &k_local, force, tangent);
+        self.force_to_global(&f_local, force);
+        self.tangent_to_global(&k_local, tangent);
+    }
+
+    /// The force of [`Self::write_global_force_and_tangent`] alone, `f = E·Bᵀ·B_aᵀ·f_l`,
+    /// into `force` (every entry overwritten): the same operations in the same order, so the
+    /// same numbers bit for bit, without the tangent's (the residual-only evaluation,
+    /// [`Want::Residual`]).
+    pub(crate) fn write_global_force(&self, local_force: &SVector<f64, 7>, force: &mut Vector12) {
+        let kin = &self.kin;
+        let ti = [inverse_tangent(&kin.theta1), inverse_tangent(&kin.theta2)];
+        let fa = spin_force(local_force, &ti);
+        let g = self.spin_coefficients();
+        let f_local = b_transpose_times(&g, &fa);
+        self.force_to_global(&f_local, force);
     }
 
     /// Local rotations → local spins (the `B_a` map, `T_s⁻¹` of each end rotation): the
@@ -366,9 +386,7 @@ impl CorotatedFrame {
         let (ti2, dh2) = inverse_tangent_and_derivative(&kin.theta2, &m2);
         // B_a = diag(1, T₁⁻¹, T₂⁻¹): f_a = B_aᵀ f_l and B_aᵀ k_l B_a block by block.
         let ti = [ti1, ti2];
-        fa[0] = local_force[0];
-        fa.fixed_rows_mut::<3>(1).copy_from(&(ti1.transpose() * m1));
-        fa.fixed_rows_mut::<3>(4).copy_from(&(ti2.transpose() * m2));
+        *fa = spin_force(local_force, &ti);
         let k = local_tangent;
         ka[(0, 0)] = k[(0, 0)];
         for (a, ta) in ti.iter().enumerate() {
@@ -481,18 +499,11 @@ impl CorotatedFrame {
         }
     }
 
-    /// Rotate local nodal forces and tangent (independent variables) to global axes:
-    /// `f = E f_local`, `K = E K_local Eᵀ` with `E = diag(R_r, R_r, R_r, R_r)`; node 2's
-    /// translation block row and column are the negatives of node 1's.
-    fn to_global(
-        &self,
-        f_local: &Vector9,
-        k_local: &Matrix9,
-        force: &mut Vector12,
-        tangent: &mut Matrix12,
-    ) {
+    /// Rotate local nodal forces (independent variables) to global axes: `f = E f_local`
+    /// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block is the negative of
+    /// node 1's.
+    fn force_to_global(&self, f_local: &Vector9, force: &mut Vector12) {
         let rr = self.kin.rr;
-        let rt = rr.transpose();
         let u1 = rr * f_local.fixed_rows::<3>(0);
         force.fixed_rows_mut::<3>(0).copy_from(&u1);
         force
@@ -504,6 +515,14 @@ impl CorotatedFrame {
         force
             .fixed_rows_mut::<3>(9)
             .copy_from(&(rr * f_local.fixed_rows::<3>(6)));
+    }
+
+    /// Rotate the local tangent (independent variables) to global axes: `K = E K_local Eᵀ`
+    /// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block row and column are
+    /// the negatives of node 1's.
+    fn tangent_to_global(&self, k_local: &Matrix9, tangent: &mut Matrix12) {
+        let rr = self.kin.rr;
+        let rt = rr.transpose();
         // Full block of each independent block: u₁, w₁, w₂; u₂ = −u₁ by translation invariance.
         const FULL: [usize; 3] = [0, 1, 3];
         for (bi, &fi) in FULL.iter().enumerate() {
@@ -522,6 +541,19 @@ impl CorotatedFrame {
             }
         }
     }
+}
+
+/// The local spin forces `f_a = B_aᵀ·f_l` of the local forces `f_l = [N, m₁, m₂]`,
+/// `B_a = diag(1, T₁⁻¹, T₂⁻¹)` with `ti` the inverse tangents of the two end rotations.
+#[inline(always)]
+fn spin_force(local_force: &SVector<f64, 7>, ti: &[Matrix3<f64>; 2]) -> SVector<f64, 7> {
+    let m1 = local_force.fixed_rows::<3>(1).into_owned();
+    let m2 = local_force.fixed_rows::<3>(4).into_owned();
+    let mut fa = SVector::<f64, 7>::zeros();
+    fa[0] = local_force[0];
+    fa.fixed_rows_mut::<3>(1).copy_from(&(ti[0].transpose() * m1));
+    fa.fixed_rows_mut::<3>(4).copy_from(&(ti[1].transpose() * m2));
+    fa
 }
 
 /// Write `blk` (or `−blk`) into the 3×3 block `(fi, fj)` of `tangent` (scalar negations: a

@@ -31,7 +31,8 @@
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 use super::chord_fluid::{ChordFluid, ChordSurface};
-use super::morison::{point_load, MorisonSection};
+use super::morison::{point_force, point_load, MorisonSection};
+use crate::fem::evaluation::Want;
 
 /// Largest number of Gauss points per element.
 const MAX_GAUSS_POINTS: usize = 6;
@@ -255,17 +256,20 @@ pub fn element_load<F: ChordFluid + ?Sized>(
     options: &LoadOptions,
 ) -> ElementHydroLoad {
     let mut out = ElementHydroLoad::zero();
-    element_load_into(section, chord, fluid, options, &mut out);
+    element_load_into(section, chord, fluid, options, Want::Tangent, &mut out);
     out
 }
 
 /// [`element_load()`] written into `out` (every field set): the dynamics keeps one load
-/// buffer instead of moving a 117-number result per element.
+/// buffer instead of moving a 117-number result per element. With [`Want::Residual`] the
+/// derivatives `options` asks for are left zero (the fluid is still evaluated as `options`
+/// says, so the force is the same bit for bit).
 pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
     section: &MorisonSection,
     chord: &ChordMotion,
     fluid: &F,
     options: &LoadOptions,
+    want: Want,
     out: &mut ElementHydroLoad,
 ) {
     *out = ElementHydroLoad::zero();
@@ -299,8 +303,16 @@ pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
         let vs = v1 + xi * dv_struct;
         let fl = fluid.kinematics(xi, &x, options.position_derivative);
         let u = fl.velocity_m_per_s - vs;
-        let pl = point_load(section, &t, &u, &fl.acceleration_m_per_s2);
         let wg = w * span * length;
+        if !want.tangent() {
+            let f = point_force(section, &t, &u, &fl.acceleration_m_per_s2);
+            for (a, n_a) in n.iter().enumerate() {
+                let mut seg = out.force_n.fixed_rows_mut::<3>(3 * a);
+                seg += wg * n_a * f;
+            }
+            continue;
+        }
+        let pl = point_load(section, &t, &u, &fl.acceleration_m_per_s2);
         let f = pl.force_n_per_m;
         for (a, n_a) in n.iter().enumerate() {
             let mut seg = out.force_n.fixed_rows_mut::<3>(3 * a);

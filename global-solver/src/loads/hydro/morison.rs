@@ -179,25 +179,50 @@ pub fn point_load(
         Matrix3::zeros()
     };
     let ta = t.dot(fluid_acceleration);
-    let mut force = cn * un * u_n;
     let mut d_u = j_n * p;
     // (0 − x, not −x: a unary minus on an nalgebra matrix is a slow element-wise loop.)
     let mut d_t = Matrix3::zeros() - j_n * (s * Matrix3::identity() + t * u.transpose());
     // Axial drag (left out when its factor is zero: its terms are exact zeros then).
     if ca != 0.0 {
-        force += ca * s.abs() * s * t;
         d_u += 2.0 * ca * s.abs() * t * t.transpose();
         d_t += ca * (2.0 * s.abs() * t * u.transpose() + s.abs() * s * Matrix3::identity());
     }
     // Fluid inertia (left out in a fluid at rest or in uniform motion: exact zeros then).
     if *fluid_acceleration != Vector3::zeros() {
-        force += mf * (fluid_acceleration - ta * t);
         d_t -= mf * (ta * Matrix3::identity() + t * fluid_acceleration.transpose());
     }
     PointLoad {
-        force_n_per_m: force,
+        force_n_per_m: point_force(section, tangent, relative_velocity, fluid_acceleration),
         d_force_d_relative_velocity: d_u,
         d_force_d_tangent: d_t,
         d_force_d_fluid_acceleration: mf * p,
     }
+}
+
+/// The force of [`point_load`] alone, N/m: normal drag `c_n·|u_n|·u_n`, axial drag
+/// `c_a·|s|·s·t` (s = t·u) and fluid inertia `ρA(1 + Ca)·(a − (t·a)·t)` (module
+/// documentation).
+pub(crate) fn point_force(
+    section: &MorisonSection,
+    tangent: &Vector3<f64>,
+    relative_velocity: &Vector3<f64>,
+    fluid_acceleration: &Vector3<f64>,
+) -> Vector3<f64> {
+    let t = tangent;
+    let u = relative_velocity;
+    let s = t.dot(u);
+    let u_n = u - s * t;
+    let un = u_n.norm();
+    let cn = section.normal_drag_factor;
+    let ca = section.axial_drag_factor;
+    let mf = section.fluid_inertia_per_m;
+    let mut force = cn * un * u_n;
+    if ca != 0.0 {
+        force += ca * s.abs() * s * t;
+    }
+    if *fluid_acceleration != Vector3::zeros() {
+        let ta = t.dot(fluid_acceleration);
+        force += mf * (fluid_acceleration - ta * t);
+    }
+    force
 }

@@ -19,6 +19,7 @@ use super::element_load::{
     element_load, element_load_into, ChordMotion, ElementHydroLoad, LoadOptions,
 };
 use super::morison::MorisonSection;
+use crate::fem::evaluation::Want;
 
 /// The part [a, b] of an element's fluid source, re-parametrised by ξ' ∈ [0, 1].
 #[derive(Clone, Copy, Debug)]
@@ -204,6 +205,7 @@ pub(crate) fn piecewise_element_load_into<F: ChordFluid + ?Sized>(
     fluid: &F,
     options: &LoadOptions,
     break_heights_m: &[f64],
+    want: Want,
     out: &mut ElementHydroLoad,
 ) {
     let (z1, z2) = (chord.position_m[0].z, chord.position_m[1].z);
@@ -212,6 +214,6 @@ pub(crate) fn piecewise_element_load_into<F: ChordFluid + ?Sized>(
     if cuts {
         *out = piecewise_element_load(section, chord, fluid, options, break_heights_m);
     } else {
-        element_load_into(section, chord, fluid, options, out);
+        element_load_into(section, chord, fluid, options, want, out);
     }
 }

@@ -71,6 +71,12 @@ pub trait SeabedAssembly {
             }
         }
     }
+    /// Whether the derivatives are wanted: when not, the kernels may skip computing them
+    /// (the forces are the same either way) and the `add_*_derivative` calls are ignored.
+    /// Default: wanted.
+    fn wants_tangent(&self) -> bool {
+        true
+    }
     /// The friction anchor of `node` at the last converged increment.
     fn committed_anchor(&self, node: usize) -> FrictionAnchor;
     /// Record the trial friction anchor of `node` (committed only if the increment converges).
@@ -386,7 +392,9 @@ pub fn assemble_line_seabed<S, A, I>(
     match load.friction {
         Some(friction) => {
             friction_pass(seabed, &friction, positions, scratch, out);
-            coupling_pass(scratch, out);
+            if out.wants_tangent() {
+                coupling_pass(scratch, out);
+            }
         }
         None => {
             for n in 0..positions.len() {
@@ -473,6 +481,9 @@ fn add_contact_load<A: SeabedAssembly>(c: &ElementContact, el: &ContactElement, 
                 out.add_load(n, *dofs, &load);
             }
         }
+    }
+    if !out.wants_tangent() {
+        return;
     }
     if el.tangents.is_some() {
         out.add_element_load_derivative(pair, &c.d_force);

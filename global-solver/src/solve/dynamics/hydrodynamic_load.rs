@@ -42,6 +42,7 @@
 
 use super::problem::{DynamicLoad, LoadContext, LoadOutput};
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::input::Model;
 use crate::loads::hydro::chord_fluid::{CachedChordFluid, DirectFluid, NodeFluid};
@@ -210,17 +211,19 @@ impl HydrodynamicLoad {
         velocity: &[f64],
     ) -> ElementHydroLoad {
         let mut out = ElementHydroLoad::zero();
-        self.element_load_into(e, t_s, config, velocity, &mut out);
+        self.element_load_into(e, t_s, config, velocity, Want::Tangent, &mut out);
         out
     }
 
-    /// [`Self::element_load`] written into `out` (the per-element buffer of [`Self::apply`]).
+    /// [`Self::element_load`] written into `out` (the per-element buffer of [`Self::apply`]),
+    /// its derivatives only when `want` asks for them (zero otherwise; the force is the same).
     fn element_load_into(
         &self,
         e: usize,
         t_s: f64,
         config: &Configuration,
         velocity: &[f64],
+        want: Want,
         out: &mut ElementHydroLoad,
     ) {
         let [n1, n2] = self.nodes[e];
@@ -241,10 +244,10 @@ impl HydrodynamicLoad {
                 &self.cache[n1],
                 &self.cache[n2],
             );
-            piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, out);
+            piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, want, out);
         } else {
             let fluid = DirectFluid::new(&self.sea, t_s);
-            piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, out);
+            piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, want, out);
         }
     }
 
@@ -299,7 +302,12 @@ impl DynamicLoad for HydrodynamicLoad {
                     }
                 }
             }
-            self.element_load_into(e, ctx.time_s, ctx.config, ctx.velocity, &mut h);
+            let want = if out.wants_tangent() {
+                Want::Tangent
+            } else {
+                Want::Residual
+            };
+            self.element_load_into(e, ctx.time_s, ctx.config, ctx.velocity, want, &mut h);
             if h.wet_length_m == 0.0 {
                 continue;
             }

@@ -126,10 +126,16 @@ pub fn run(
     let mut stats = RunStatistics::default();
     let mut work = Assembly::new(problem.statics.line);
     let mut config = start.config.clone();
-    // The start state's evaluation (section forces) for the observers.
+    // The start state's evaluation (section forces; no observer reads a tangent) for the
+    // observers.
     problem.begin_step(&start, settings.time_step_s, &mut config);
     config.clone_from(&start.config);
-    crate::solve::statics::NewtonSystem::evaluate(problem, &config, &mut work);
+    crate::solve::statics::NewtonSystem::evaluate_for(
+        problem,
+        &config,
+        &mut work,
+        crate::fem::evaluation::Want::Residual,
+    );
     problem.abandon_step();
     let mut current = start;
     let view = StepView {

@@ -26,6 +26,7 @@
 use super::scheme::Coefficients;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+use crate::fem::evaluation::Want;
 use crate::fem::element::{element_response, CorotatedFrame, Vector12};
 use crate::fem::line_model::LineModel;
 use crate::fem::state::LineState;
@@ -137,7 +138,8 @@ impl ObjectiveDamping {
             };
             let fv = self.local_damping[e] * s.rate;
             self.committed_power_w += fv.dot(&s.rate);
-            let (force, _) = frame.global_force_and_tangent(&fv, &Matrix7::zeros());
+            let mut force = Vector12::zeros();
+            frame.write_global_force(&fv, &mut force);
             add_force(line, e, &force, &mut self.committed_force);
             self.committed.push(s);
         }
@@ -155,6 +157,20 @@ impl ObjectiveDamping {
         config: &Configuration,
         c: &Coefficients,
         dt: f64,
+        out: &mut Assembly,
+    ) {
+        self.add_to_for(line, config, c, dt, Want::Tangent, out);
+    }
+
+    /// [`Self::add_to`], the derivative only when `want` asks for it (the force and the
+    /// trial state are the same either way).
+    pub(crate) fn add_to_for(
+        &mut self,
+        line: &LineModel,
+        config: &Configuration,
+        c: &Coefficients,
+        dt: f64,
+        want: Want,
         out: &mut Assembly,
     ) {
         let c_d = c.gamma / (c.beta * dt);
@@ -177,10 +193,17 @@ impl ObjectiveDamping {
             let cl = &self.local_damping[e];
             let fv = cl * s.rate;
             self.trial_power_w += fv.dot(&s.rate);
-            let (force, tangent) = frame.global_force_and_tangent(&fv, &(cl * c_d));
-            add_force(line, e, &force, &mut self.trial_force);
-            add_force(line, e, &force, &mut out.residual);
-            add_tangent(line, e, &tangent, &mut out.tangent);
+            if want.tangent() {
+                let (force, tangent) = frame.global_force_and_tangent(&fv, &(cl * c_d));
+                add_force(line, e, &force, &mut self.trial_force);
+                add_force(line, e, &force, &mut out.residual);
+                add_tangent(line, e, &tangent, &mut out.tangent);
+            } else {
+                let mut force = Vector12::zeros();
+                frame.write_global_force(&fv, &mut force);
+                add_force(line, e, &force, &mut self.trial_force);
+                add_force(line, e, &force, &mut out.residual);
+            }
             self.trial[e] = s;
         }
     }

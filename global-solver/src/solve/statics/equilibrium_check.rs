@@ -35,6 +35,7 @@
 //!   longer resolves the shape: a fold); compression ≤ the element's Euler load π²·EI/l²
 //!   (pinned-pinned, the smallest) — a compression the bending stiffness cannot carry.
 
+use super::newton::NewtonSystem;
 use super::problem::StaticProblem;
 use super::stability_tangent::{stability_tangent, stability_tangent_with, FrictionInCheck};
 use super::symmetric_band::{LdlFactors, SymmetricBand};
@@ -136,12 +137,23 @@ fn applies_point_moments(problem: &StaticProblem<'_>) -> bool {
 /// symmetric part of the Newton tangent as the last iteration assembled it, that of the
 /// committed state with its friction couplings, and without friction).
 fn log_diagnosis(
-    problem: &StaticProblem<'_>,
+    problem: &mut StaticProblem<'_>,
     config: &Configuration,
     newton: &Assembly,
     committed: &Assembly,
     check: &LdlFactors,
 ) {
+    // Newton's last evaluation may have skipped its tangent (`Want::Residual`): the
+    // tangent of that state is then evaluated here (the same numbers).
+    let full;
+    let newton = if newton.evaluated.tangent() {
+        newton
+    } else {
+        let mut a = newton.clone();
+        problem.evaluate(config, &mut a);
+        full = a;
+        &full
+    };
     let line = problem.line;
     let describe = |name: &str, f: &LdlFactors| {
         match f.most_negative {

@@ -17,14 +17,21 @@
 use super::round_off::{residual_floor, FLOOR_FACTOR};
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+pub use crate::fem::evaluation::Want;
 use crate::input::NewtonSettings;
 use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
 use serde::Serialize;
 
 /// What Newton iterates on.
 pub trait NewtonSystem {
+    /// The residual at `config` into `out` and, when `want` is [`Want::Tangent`], its
+    /// tangent; `out.evaluated` records which (history laws write their trial state either
+    /// way, and the residual is the same bit for bit).
+    fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want);
     /// Residual and tangent at `config` into `out` (history laws write their trial state).
-    fn evaluate(&mut self, config: &Configuration, out: &mut Assembly);
+    fn evaluate(&mut self, config: &Configuration, out: &mut Assembly) {
+        self.evaluate_for(config, out, Want::Tangent);
+    }
     /// DOFs eliminated (held or prescribed): their corrections are zero.
     fn constrained(&self) -> &[bool];
     /// The load scale of the current loads (total applied weight and point loads, N) and
@@ -382,7 +389,7 @@ fn solve_with<S: NewtonSystem>(
         copy_configuration(start, config);
         let m0 = measure.merit;
         config.apply(delta, 1.0);
-        system.evaluate(config, trial_work);
+        system.evaluate_for(config, trial_work, trial_want(delta, settings));
         let mut trial_measure = scaled.measure(trial_work);
         let m1 = trial_measure.merit;
         let cycling = two_cycle(iteration, m1, trial_merits[0]);
@@ -412,6 +419,21 @@ fn solve_with<S: NewtonSystem>(
             correction: correction_maxima(delta, alpha),
         };
         it.log();
+        if work.evaluated == Want::Residual {
+            // The iterate was evaluated without its tangent because it could end the
+            // iterations (`trial_want`): it does, or its tangent is computed now.
+            let converged = it.within_tolerance(settings);
+            log_residual_only(iteration, converged);
+            if converged {
+                return Ok(NewtonOutcome {
+                    iterations: iteration,
+                    force_residual_n: fr,
+                    moment_residual_nm: mr,
+                    termination: Termination::Tolerance,
+                });
+            }
+            system.evaluate_for(config, work, Want::Tangent);
+        }
         match termination(&it, settings, work, config, constrained, floor, &mut stall) {
             Ok(Some(termination)) => {
                 return Ok(NewtonOutcome {
@@ -426,6 +448,34 @@ fn solve_with<S: NewtonSystem>(
         }
     }
     Err(exhausted(settings, (fr, mr), initial_fr))
+}
+
+/// What the evaluation after the full correction `delta` must compute: the residual alone
+/// when the correction already meets the displacement and rotation tolerances, so that the
+/// iterate ends the iterations if its residual is within tolerance (its tangent would never
+/// be used); else the residual and the tangent. (A line search that shortens the step
+/// evaluates its final iterate in full; a residual-only iterate that does not converge is
+/// completed with its tangent, [`solve`].)
+fn trial_want(delta: &[f64], settings: &NewtonSettings) -> Want {
+    let (du, dw) = correction_maxima(delta, 1.0);
+    if du <= settings.displacement_tolerance_m && dw <= settings.rotation_tolerance_rad {
+        Want::Residual
+    } else {
+        Want::Tangent
+    }
+}
+
+/// Diagnostics (`-vv`): whether a residual-only evaluation ended the iterations or its
+/// tangent had to be computed.
+fn log_residual_only(iteration: u32, converged: bool) {
+    if log::log_enabled!(log::Level::Debug) {
+        let what = if converged {
+            "converged"
+        } else {
+            "not converged, tangent computed"
+        };
+        log::debug!("Newton iteration {iteration}: residual-only evaluation {what}");
+    }
 }
 
 /// The Newton correction `K·δ = −r` into `delta` (zero at held DOFs, whose tangent rows
@@ -484,7 +534,8 @@ fn line_search_needed(iteration: u32, m0: f64, m1: f64) -> bool {
 
 /// Backtracking from the full step (merits `m0` at `start`, `m1` after the full step): halve the step until
 /// the merit falls below `m0` or the step is below 0.1, keep the best step seen. Leaves
-/// `config` at `start + α·δ` and its evaluation in `trial`; returns α.
+/// `config` at `start + α·δ` and its evaluation in `trial` (with its tangent when a shorter
+/// step was tried; else as the full step's was evaluated); returns α.
 fn line_search<S: NewtonSystem>(
     system: &mut S,
     config: &mut Configuration,
@@ -500,7 +551,8 @@ fn line_search<S: NewtonSystem>(
         a *= 0.5;
         copy_configuration(config, start);
         config.apply(delta, a);
-        system.evaluate(config, trial);
+        // Only the merit is read of a trial step; the step kept is evaluated in full below.
+        system.evaluate_for(config, trial, Want::Residual);
         let m = scaled.of(trial);
         if m < best.0 {
             best = (m, a);
@@ -525,6 +577,16 @@ struct Iterate {
 }
 
 impl Iterate {
+    /// Corrections and out-of-balance within their tolerances: the first criterion of
+    /// [`termination`].
+    fn within_tolerance(&self, settings: &NewtonSettings) -> bool {
+        let ((fr, mr), (tf, tm), (du, dw)) = (self.residual, self.tolerance, self.correction);
+        du <= settings.displacement_tolerance_m
+            && dw <= settings.rotation_tolerance_rad
+            && fr <= tf
+            && mr <= tm
+    }
+
     /// Diagnostics: one debug line per iteration (`-vv`).
     fn log(&self) {
         if log::log_enabled!(log::Level::Debug) {

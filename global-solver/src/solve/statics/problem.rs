@@ -2,8 +2,9 @@
 //! loads, and any further distributed loads plugged in as [`ElementLoad`]s.
 
 use super::newton::{LoadScale, NewtonSystem};
-use crate::fem::assembly::{assemble, Assembly};
+use crate::fem::assembly::{assemble_for, Assembly};
 use crate::fem::configuration::Configuration;
+use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::fem::state::LineState;
 use crate::loads::hydro::CurrentDrag;
@@ -57,7 +58,7 @@ impl StaticProblem<'_> {
 }
 
 impl NewtonSystem for StaticProblem<'_> {
-    fn evaluate(&mut self, config: &Configuration, out: &mut Assembly) {
+    fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
         let weight = Weight {
             factor: self.weight_factor,
             buoyancy: !self.buoyancy_elsewhere,
@@ -70,7 +71,8 @@ impl NewtonSystem for StaticProblem<'_> {
             loads.push(drag);
         }
         loads.extend(self.extra_loads.iter().map(|b| b.as_ref()));
-        assemble(
+        assemble_for(
+            want,
             self.line,
             config,
             &mut self.state,

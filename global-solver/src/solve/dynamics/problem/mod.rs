@@ -31,6 +31,7 @@ use super::mass::{has_added_mass, lumped_mass_in_sea, ElementMass, NodalMass};
 use super::scheme::Coefficients;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+use crate::fem::evaluation::Want;
 use crate::fem::rotation::inverse_tangent;
 use crate::solve::linear::{LineFactorisation, LineMatrix};
 use crate::solve::statics::newton::NewtonScratch;
@@ -128,13 +129,22 @@ pub struct LoadContext<'x> {
 }
 
 /// Where a time-varying load adds its force and derivatives (residual `f_int − f_ext`).
+/// When the evaluation wants no tangent ([`Want::Residual`]) the derivatives are ignored,
+/// and a load may skip computing them ([`Self::wants_tangent`]).
 pub struct LoadOutput<'x> {
     residual: &'x mut [f64],
     tangent: &'x mut LineMatrix,
     velocity_factor: f64,
+    want: Want,
 }
 
 impl LoadOutput<'_> {
+    /// Whether the derivatives are wanted (the forces are, always).
+    #[inline]
+    pub(crate) fn wants_tangent(&self) -> bool {
+        self.want.tangent()
+    }
+
     /// An external force (or moment) `f` on DOF `dof`.
     pub(crate) fn add_force(&mut self, dof: usize, f: f64) {
         self.residual[dof] -= f;
@@ -142,6 +152,9 @@ impl LoadOutput<'_> {
 
     /// ∂f_ext[i]/∂q[j].
     pub(crate) fn add_d_force_d_position(&mut self, i: usize, j: usize, d: f64) {
+        if !self.want.tangent() {
+            return;
+        }
         self.tangent.add(i, j, -d);
     }
 
@@ -155,6 +168,9 @@ impl LoadOutput<'_> {
         j0: usize,
         d: &nalgebra::Matrix3<f64>,
     ) {
+        if !self.want.tangent() {
+            return;
+        }
         let v = d.map(|x| nonzero_or_identity(-x));
         self.tangent.add_block3(i0, j0, |r, c| v[(r, c)]);
     }
@@ -168,6 +184,9 @@ impl LoadOutput<'_> {
         j0: usize,
         d: &nalgebra::Matrix3<f64>,
     ) {
+        if !self.want.tangent() {
+            return;
+        }
         let vf = self.velocity_factor;
         let v = d.map(|x| nonzero_or_identity(-vf * x));
         self.tangent.add_block3(i0, j0, |r, c| v[(r, c)]);
@@ -511,9 +530,16 @@ impl<'a> DynamicProblem<'a> {
     }
 
     /// `f_int − f_ext` at `config` (static problem and time-varying loads at the step's end
-    /// time) into `out`, with the loads' stiffness and damping contributions in the tangent.
-    fn evaluate_static(&mut self, config: &Configuration, velocity: &[f64], out: &mut Assembly) {
-        self.statics.evaluate(config, out);
+    /// time) into `out`, with the loads' stiffness and damping contributions in the tangent
+    /// when `want` asks for it.
+    fn evaluate_static(
+        &mut self,
+        config: &Configuration,
+        velocity: &[f64],
+        want: Want,
+        out: &mut Assembly,
+    ) {
+        self.statics.evaluate_for(config, out, want);
         let ctx = LoadContext {
             time_s: self.step.time_s,
             config,
@@ -524,6 +550,7 @@ impl<'a> DynamicProblem<'a> {
             tangent: &mut out.tangent,
             velocity_factor: self.coefficients.gamma
                 / (self.coefficients.beta * self.step.dt.max(f64::MIN_POSITIVE)),
+            want,
         };
         for l in &self.loads {
             l.apply(&ctx, &mut lo);

@@ -5,6 +5,7 @@
 use super::{DynamicProblem, StepState};
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+use crate::fem::evaluation::Want;
 use crate::fem::rotation::{exp_map, inverse_tangent, log_map};
 use crate::solve::dynamics::chord_projection;
 use crate::solve::linear::{LineMatrix, SingularMatrix};
@@ -260,10 +261,12 @@ impl DynamicProblem<'_> {
 }
 
 impl NewtonSystem for DynamicProblem<'_> {
-    fn evaluate(&mut self, config: &Configuration, out: &mut Assembly) {
+    /// The step's residual (module documentation of the parent) and, as `want` asks, its
+    /// iteration matrix `K + c_d·C + c_m·M`.
+    fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
         self.kinematics(config);
         let v1 = std::mem::take(&mut self.work.v1);
-        self.evaluate_static(config, &v1, out);
+        self.evaluate_static(config, &v1, want, out);
         self.work.v1 = v1;
         let n = self.ndof();
         self.work.static_residual.clear();
@@ -292,9 +295,12 @@ impl NewtonSystem for DynamicProblem<'_> {
             }
         }
         if let Some(k) = &mut self.damping.stiffness_part {
-            k.add_to(self.statics.line, config, &c, dt, out);
+            k.add_to_for(self.statics.line, config, &c, dt, want, out);
         }
         self.work.inertia = inertia;
+        if !want.tangent() {
+            return;
+        }
 
         // Mass (and mass-proportional damping) blocks of the tangent.
         let f = c_m + c_d * a0;
