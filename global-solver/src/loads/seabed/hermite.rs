@@ -154,6 +154,26 @@ impl HermiteShape {
         d
     }
 
+    /// Bᵀq at ξ (without the factor L), with the two scalars of its derivative: `sq` =
+    /// (H₁₀·t₁ + H₁₁·t₂)·q and `tq` = tₐ × q.
+    #[inline(always)]
+    fn b_transpose_load(
+        &self,
+        h: &[f64; 4],
+        q: &Vector3<f64>,
+    ) -> (SVector<f64, 12>, f64, [Vector3<f64>; 2]) {
+        let (l, e) = (self.length_m, self.chord);
+        let s = h[2] * self.t[0] + h[3] * self.t[1];
+        let sq = s.dot(q);
+        let tq = [self.t[0].cross(q), self.t[1].cross(q)];
+        let mut f = SVector::<f64, 12>::zeros();
+        f.fixed_rows_mut::<3>(0).copy_from(&(h[0] * q - e * sq));
+        f.fixed_rows_mut::<3>(3).copy_from(&(l * h[2] * tq[0]));
+        f.fixed_rows_mut::<3>(6).copy_from(&(h[1] * q + e * sq));
+        f.fixed_rows_mut::<3>(9).copy_from(&(l * h[3] * tq[1]));
+        (f, sq, tq)
+    }
+
     /// Bᵀq at ξ (the generalised nodal load of a unit-length load q at ξ, without the factor
     /// L) and, into `d`, its derivative with q held fixed (the change of B with the shape).
     /// `d` is the caller's buffer, zero on its first use for this shape: the same blocks are
@@ -165,14 +185,7 @@ impl HermiteShape {
         d: &mut SMatrix<f64, 12, 12>,
     ) -> SVector<f64, 12> {
         let (l, e) = (self.length_m, self.chord);
-        let s = h[2] * self.t[0] + h[3] * self.t[1];
-        let sq = s.dot(q);
-        let tq = [self.t[0].cross(q), self.t[1].cross(q)];
-        let mut f = SVector::<f64, 12>::zeros();
-        f.fixed_rows_mut::<3>(0).copy_from(&(h[0] * q - e * sq));
-        f.fixed_rows_mut::<3>(3).copy_from(&(l * h[2] * tq[0]));
-        f.fixed_rows_mut::<3>(6).copy_from(&(h[1] * q + e * sq));
-        f.fixed_rows_mut::<3>(9).copy_from(&(l * h[3] * tq[1]));
+        let (f, sq, tq) = self.b_transpose_load(h, q);
         if l > 0.0 {
             // ∂e/∂x₂ = −∂e/∂x₁ = (I − eeᵀ)/L.
             let p = (Matrix3::identity() - e * e.transpose()) * (sq / l);
@@ -310,6 +323,7 @@ fn remove_mean_moments(
     q_mean: &Vector3<f64>,
     d_q_mean: &SMatrix<f64, 3, 12>,
     line_ends: [bool; 2],
+    tangent: bool,
     out: &mut ElementContact,
 ) {
     let l = shape.length_m;
@@ -321,15 +335,18 @@ fn remove_mean_moments(
         }
         let row = 6 * a + 3;
         let t = shape.t[a];
-        let tx = skew(&t);
         let m: Vector3<f64> = sign * l * l / 12.0 * t.cross(q_mean);
+        let f = out.force.fixed_rows::<3>(row).into_owned() - m;
+        out.force.fixed_rows_mut::<3>(row).copy_from(&f);
+        if !tangent {
+            continue;
+        }
+        let tx = skew(&t);
         let mut d: SMatrix<f64, 3, 12> = (sign * l * l / 12.0) * (tx * d_q_mean);
         let rot: Matrix3<f64> = (sign * l * l / 12.0) * (qx * tx);
         let cols = d.fixed_view::<3, 3>(0, row).into_owned() + rot;
         d.fixed_view_mut::<3, 3>(0, row).copy_from(&cols);
         d += (2.0 / l.max(f64::MIN_POSITIVE)) * m * dl.transpose();
-        let f = out.force.fixed_rows::<3>(row).into_owned() - m;
-        out.force.fixed_rows_mut::<3>(row).copy_from(&f);
         let df = out.d_force.fixed_rows::<3>(row).into_owned() - d;
         out.d_force.fixed_rows_mut::<3>(row).copy_from(&df);
     }
@@ -355,6 +372,7 @@ pub fn element_hermite_contact<S: SeabedSurface + ?Sized>(
         normal_stiffness_n_per_m3,
         offset_m,
         line_ends,
+        true,
         &mut out,
     );
     out
@@ -382,7 +400,10 @@ pub(crate) fn certainly_clear<S: SeabedSurface + ?Sized>(
 }
 
 /// [`element_hermite_contact`] written into `out` (every field set): the line assembly keeps
-/// the contacts of the touching elements in its own buffers instead of moving them.
+/// the contacts of the touching elements in its own buffers instead of moving them. Without
+/// `tangent` the derivatives are left zero (the forces, nodal normal forces and contact
+/// lengths are the same bit for bit).
+#[allow(clippy::too_many_arguments)] // the contact's inputs, each one thing
 pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
     seabed: &S,
     shape: &HermiteShape,
@@ -390,6 +411,7 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
     normal_stiffness_n_per_m3: f64,
     offset_m: f64,
     line_ends: [bool; 2],
+    tangent: bool,
     out: &mut ElementContact,
 ) {
     let c = normal_stiffness_n_per_m3 * contact_diameter_m;
@@ -435,8 +457,20 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
             if offset_m - cl.gap_m < -TOUCHING_GAP_M {
                 continue;
             }
-            let bm = shape.b_matrix(&h);
             let q = c * pen * cl.normal;
+            if !tangent {
+                let (btq, _, _) = shape.b_transpose_load(&h, &q);
+                if at_line_end {
+                    q_mean += w * q;
+                }
+                load += w * btq;
+                for (k, hk) in [h[0], h[1]].into_iter().enumerate() {
+                    nodal[k] += w * c * pen * hk;
+                    out.nodal_contact_length_m[k] += w * hk;
+                }
+                continue;
+            }
+            let bm = shape.b_matrix(&h);
             // ∂q/∂x = c(−n nᵀ + δ ∂n/∂x).
             let dq_dx: Matrix3<f64> =
                 c * (pen * cl.d_normal_d_x - cl.normal * cl.normal.transpose());
@@ -458,18 +492,24 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
         }
     }
     out.force = l * load;
-    out.d_force += load * dl.transpose();
+    if tangent {
+        out.d_force += load * dl.transpose();
+    }
     if at_line_end {
-        remove_mean_moments(shape, &q_mean, &d_q_mean, line_ends, out);
+        remove_mean_moments(shape, &q_mean, &d_q_mean, line_ends, tangent, out);
     }
     for k in 0..2 {
         out.nodal_normal_force_n[k] = l * nodal[k];
-        out.d_nodal_normal_force[k] = l * d_nodal[k] + nodal[k] * dl;
         let lk = out.nodal_contact_length_m[k];
         out.nodal_contact_length_m[k] = l * lk;
-        out.d_nodal_contact_length[k] = lk * dl;
+        if tangent {
+            out.d_nodal_normal_force[k] = l * d_nodal[k] + nodal[k] * dl;
+            out.d_nodal_contact_length[k] = lk * dl;
+        }
     }
-    add_contact_end_motion(seabed, shape, &intervals, out);
+    if tangent {
+        add_contact_end_motion(seabed, shape, &intervals, out);
+    }
 }
 
 /// One Gauss point's share `wl`·(Bᵀ·∂q/∂x·B + ∂(Bᵀq)/∂q) of the tangent, into `d_force`.

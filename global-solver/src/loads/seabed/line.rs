@@ -202,7 +202,8 @@ impl From<([usize; 2], f64)> for ContactElement {
     }
 }
 
-/// The normal contact of `el` at `positions`, on its Hermite shape or its chord: `Err` with
+/// The normal contact of `el` at `positions`, on its Hermite shape (its derivatives only
+/// with `tangent`) or its chord: `Err` with
 /// the nodal reactions (k·D·max(δ, 0), for output) when no part of it touches, else `Ok`
 /// with the contact written into `out`. An element clear of a plane seabed by more than its
 /// reach is settled by one bounding test ([`certainly_clear`]), nothing built or moved.
@@ -211,6 +212,7 @@ fn element_contact<S: SeabedSurface + ?Sized>(
     k: f64,
     positions: &[Vector3<f64>],
     el: &ContactElement,
+    tangent: bool,
     out: &mut ElementContact,
 ) -> Result<(), [f64; 2]> {
     let [n1, n2] = el.nodes;
@@ -229,6 +231,7 @@ fn element_contact<S: SeabedSurface + ?Sized>(
                 k,
                 el.offset_m,
                 el.line_ends,
+                tangent,
                 out,
             );
         }
@@ -447,7 +450,7 @@ fn normal_pass<S, A, I>(
         }
         let c = &mut scratch.contacts[scratch.touching];
         // (The slot holds an earlier contact unless this one touches.)
-        let contact = element_contact(seabed, k, positions, el, c);
+        let contact = element_contact(seabed, k, positions, el, out.wants_tangent(), c);
         let reaction = match contact {
             Ok(()) => c.reaction_n_per_m,
             Err(reaction) => reaction,

@@ -39,6 +39,8 @@ use crate::solve::statics::{NewtonSystem, StaticProblem};
 use nalgebra::Vector3;
 
 mod restart;
+#[cfg(test)]
+mod residual_only_tests;
 mod start;
 mod step;
 
