@@ -16,6 +16,7 @@
 //! energy ½Σk_j(T)|κ − κp_j|² changes with T with no work done, and a closed (T, κ) cycle
 //! without slip absorbs or injects energy.
 
+use crate::fem::evaluation::Want;
 use crate::fem::section_law::{BendingResponse, SectionLaw, SectionState};
 use crate::fem::state::GAUSS_POINTS;
 use nalgebra::{SMatrix, SVector};
@@ -59,6 +60,19 @@ pub fn local_response(
     committed: &[SectionState; GAUSS_POINTS],
     trial: &mut [SectionState; GAUSS_POINTS],
 ) -> LocalResponse {
+    local_response_for(props, d, committed, trial, Want::Tangent)
+}
+
+/// [`local_response`] with the bending terms of the tangent only when `want` asks for them
+/// (the forces, the Gauss-point results and the trial state are the same bit for bit; the
+/// tangent then holds the linear axial and torsion terms alone).
+pub(crate) fn local_response_for(
+    props: &LocalProperties,
+    d: &SVector<f64, 7>,
+    committed: &[SectionState; GAUSS_POINTS],
+    trial: &mut [SectionState; GAUSS_POINTS],
+    want: Want,
+) -> LocalResponse {
     let mut r = LocalResponse {
         force: SVector::zeros(),
         tangent: SMatrix::zeros(),
@@ -67,7 +81,7 @@ pub fn local_response(
     };
     let n = add_axial_and_torsion(props, d, &mut r.force, &mut r.tangent);
     for g in 0..GAUSS_POINTS {
-        add_bending_at_gauss_point(props, d, n, g, &committed[g], &mut trial[g], &mut r);
+        add_bending_at_gauss_point(props, d, n, g, &committed[g], &mut trial[g], want, &mut r);
     }
     r
 }
@@ -99,7 +113,9 @@ fn add_axial_and_torsion(
 /// moment (with the stiffener's), and their contributions `w_g·l₀·B_a·M` to the end moments
 /// and `w_g·l₀·B_a·B_b·∂M/∂κ` (with `∂M/∂T·EA/l₀` on the axial column) to the tangent, and
 /// the free energy's axial term `EA·w_g·∂Ψ_b/∂T` with its derivatives (module documentation).
-/// Records the Gauss point's curvature and moment in `r`.
+/// Records the Gauss point's curvature and moment in `r`. The tangent terms only when
+/// `want` asks for them.
+#[allow(clippy::too_many_arguments)] // the Gauss point's inputs, each one thing
 fn add_bending_at_gauss_point(
     props: &LocalProperties,
     d: &SVector<f64, 7>,
@@ -107,6 +123,7 @@ fn add_bending_at_gauss_point(
     g: usize,
     committed: &SectionState,
     trial: &mut SectionState,
+    want: Want,
     r: &mut LocalResponse,
 ) {
     // Bending components: local y at indices (2, 5), z at (3, 6).
@@ -119,6 +136,22 @@ fn add_bending_at_gauss_point(
         moment_nm,
         tangent_nm2,
     } = crate::fem::stiffener::with_stiffener(props.stiffener.as_deref(), g, kappa, pipe);
+    if !want.tangent() {
+        let psi_t = props
+            .law
+            .energy_tension_derivative(committed, trial, kappa, n);
+        r.gauss_curvature_per_m[g] = kappa;
+        r.gauss_moment_nm[g] = moment_nm;
+        let f = &mut r.force;
+        f[0] += props.ea_n * 0.5 * psi_t.dpsi_dt;
+        let (w, b) = (0.5 * l0, [b1, b2]);
+        for (a, ia) in idx.iter().enumerate() {
+            for c in 0..2 {
+                f[ia[c]] += w * b[a] * moment_nm[c];
+            }
+        }
+        return;
+    }
     // Tension–bending coupling of table laws: ∂M/∂T·∂T/∂d₀ with T = EA·d₀/l₀ (zero for
     // the linear law). It makes the local tangent unsymmetric; the band LU handles it.
     let dm_dt = props.law.moment_tension_derivative(trial, kappa, n);
