@@ -356,8 +356,7 @@ fn add_support_stiffness(line: &LineModel, tangent: &mut LineMatrix) {
     for reg in &line.mechanisms {
         for i in 0..3 {
             for j in 0..3 {
-                tangent
-                    .add(reg.first_dof + i, reg.first_dof + j, reg.stiffness[(i, j)]);
+                tangent.add(reg.first_dof + i, reg.first_dof + j, reg.stiffness[(i, j)]);
             }
         }
     }

@@ -24,8 +24,8 @@ use super::local::{local_response_for, LocalProperties, LocalResponse};
 use super::spin_map::{
     b_transpose_k_b, b_transpose_times, subtract_skew_times_spin_map, Matrix9, SpinMap, Vector9,
 };
-use crate::fem::rotation::{inverse_tangent, inverse_tangent_and_derivative, log_map};
 use crate::fem::evaluation::Want;
+use crate::fem::rotation::{inverse_tangent, inverse_tangent_and_derivative, log_map};
 use crate::fem::section_law::SectionState;
 use crate::fem::state::GAUSS_POINTS;
 use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3};
@@ -551,8 +551,10 @@ fn spin_force(local_force: &SVector<f64, 7>, ti: &[Matrix3<f64>; 2]) -> SVector<
     let m2 = local_force.fixed_rows::<3>(4).into_owned();
     let mut fa = SVector::<f64, 7>::zeros();
     fa[0] = local_force[0];
-    fa.fixed_rows_mut::<3>(1).copy_from(&(ti[0].transpose() * m1));
-    fa.fixed_rows_mut::<3>(4).copy_from(&(ti[1].transpose() * m2));
+    fa.fixed_rows_mut::<3>(1)
+        .copy_from(&(ti[0].transpose() * m1));
+    fa.fixed_rows_mut::<3>(4)
+        .copy_from(&(ti[1].transpose() * m2));
     fa
 }
 

@@ -26,8 +26,8 @@
 use super::scheme::Coefficients;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
-use crate::fem::evaluation::Want;
 use crate::fem::element::{element_response, CorotatedFrame, Vector12};
+use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::fem::state::LineState;
 use crate::solve::linear::LineMatrix;

@@ -38,9 +38,9 @@ use crate::solve::statics::newton::NewtonScratch;
 use crate::solve::statics::{NewtonSystem, StaticProblem};
 use nalgebra::Vector3;
 
-mod restart;
 #[cfg(test)]
 mod residual_only_tests;
+mod restart;
 mod start;
 mod step;
 

@@ -31,7 +31,11 @@ struct Wrapped<'p, 'a> {
 
 impl NewtonSystem for Wrapped<'_, '_> {
     fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
-        let want = if self.always_full { Want::Tangent } else { want };
+        let want = if self.always_full {
+            Want::Tangent
+        } else {
+            want
+        };
         self.residual_only += usize::from(want == Want::Residual);
         self.problem.evaluate_for(config, out, want);
     }
@@ -85,8 +89,14 @@ fn evaluation_bits(a: &Assembly) -> Vec<u64> {
 }
 
 fn config_bits(c: &Configuration) -> Vec<u64> {
-    let p = c.positions.iter().flat_map(|x| x.iter().map(|v| v.to_bits()));
-    let r = c.rotations.iter().flat_map(|q| q.coords.iter().map(|v| v.to_bits()));
+    let p = c
+        .positions
+        .iter()
+        .flat_map(|x| x.iter().map(|v| v.to_bits()));
+    let r = c
+        .rotations
+        .iter()
+        .flat_map(|q| q.coords.iter().map(|v| v.to_bits()));
     p.chain(r).collect()
 }
 
@@ -115,7 +125,10 @@ fn residual_only_evaluations_change_no_residual_iterate_or_iteration_count() {
     let mut lazy = dynamic_problem(&analysis, d, &statics, &config);
     let mut full = dynamic_problem(&analysis, d, &statics, &config);
     assert!(!lazy.loads.is_empty(), "the Morison load acts");
-    assert!(lazy.damping.stiffness_part.is_some(), "objective damping acts");
+    assert!(
+        lazy.damping.stiffness_part.is_some(),
+        "objective damping acts"
+    );
     let (mut a, mut b) = (Assembly::new(line), Assembly::new(line));
     let mut s_lazy = lazy.initial_state(&config, 0.0, &mut a);
     let mut s_full = full.initial_state(&config, 0.0, &mut b);
@@ -137,9 +150,18 @@ fn residual_only_evaluations_change_no_residual_iterate_or_iteration_count() {
         let (ra, rb) = (evaluation_bits(&a), evaluation_bits(&b));
         let differing = ra.iter().zip(&rb).filter(|(x, y)| x != y).count();
         assert_eq!((ra.len(), differing), (rb.len(), 0), "step {step}");
-        assert_eq!(trial_after_residual.elements.trial, lazy.statics.state.elements.trial);
-        assert_eq!(trial_after_residual.nodes.trial, lazy.statics.state.nodes.trial);
-        assert_eq!(damping_after_residual, format!("{:?}", lazy.damping.stiffness_part));
+        assert_eq!(
+            trial_after_residual.elements.trial,
+            lazy.statics.state.elements.trial
+        );
+        assert_eq!(
+            trial_after_residual.nodes.trial,
+            lazy.statics.state.nodes.trial
+        );
+        assert_eq!(
+            damping_after_residual,
+            format!("{:?}", lazy.damping.stiffness_part)
+        );
         compared += 1;
         // Newton with and without the residual-only evaluations.
         let mut l = Wrapped {
@@ -157,7 +179,11 @@ fn residual_only_evaluations_change_no_residual_iterate_or_iteration_count() {
         let of = solve(&mut f, &mut c_full, &settings, &mut w_full).expect("full step");
         assert_eq!(ol, of, "step {step}: Newton outcome");
         assert_eq!(config_bits(&c_lazy), config_bits(&c_full), "step {step}");
-        assert_eq!(evaluation_bits(&w_lazy), evaluation_bits(&w_full), "step {step}");
+        assert_eq!(
+            evaluation_bits(&w_lazy),
+            evaluation_bits(&w_full),
+            "step {step}"
+        );
         iterations += ol.iterations;
         s_lazy = lazy.finish_step(&c_lazy);
         s_full = full.finish_step(&c_full);
@@ -165,11 +191,22 @@ fn residual_only_evaluations_change_no_residual_iterate_or_iteration_count() {
     }
     // The comparison is not empty: the line rests on the seabed (with friction), the
     // residual-only path was taken, and the steps iterated.
-    assert!(a.seabed_force.iter().any(|f| f.abs() > 1.0), "seabed contact");
     assert!(
-        lazy.statics.state.nodes.committed.iter().any(|n| n.friction_anchor_m.is_some()),
+        a.seabed_force.iter().any(|f| f.abs() > 1.0),
+        "seabed contact"
+    );
+    assert!(
+        lazy.statics
+            .state
+            .nodes
+            .committed
+            .iter()
+            .any(|n| n.friction_anchor_m.is_some()),
         "friction anchors"
     );
-    assert!(residual_only >= 30 && iterations > 30, "{residual_only} {iterations}");
+    assert!(
+        residual_only >= 30 && iterations > 30,
+        "{residual_only} {iterations}"
+    );
     assert_eq!(compared, 30);
 }
