@@ -13,11 +13,19 @@
 //! [`FLOOR_FACTOR`] of the floor at every DOF and the corrections meet their tolerances:
 //! [`Termination::RoundOffFloor`]. A residual that stops decreasing while the corrections
 //! are already below tolerance, above the floor, is a stall ([`NewtonFailure::Stalled`]).
+//!
+//! An iterate reached by a full correction that already meets the displacement and
+//! rotation tolerances is evaluated without its tangent ([`Want::Residual`]): if its
+//! out-of-balance is within tolerance it ends the iterations and its tangent, which nothing
+//! would factorise, is never computed; otherwise it is evaluated again in full and the
+//! iterations go on as they would have (the same numbers: a residual-only evaluation
+//! computes the residual as a full one does). On the touchdown riser the tangent is 56 % of
+//! an evaluation and the guess fails at 0–2 % of the steps (BENCHMARKS.md, session 6).
 
 use super::round_off::{residual_floor, FLOOR_FACTOR};
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
-pub use crate::fem::evaluation::Want;
+use crate::fem::evaluation::Want;
 use crate::input::NewtonSettings;
 use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
 use serde::Serialize;
