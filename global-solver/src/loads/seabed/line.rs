@@ -71,6 +71,12 @@ pub trait SeabedAssembly {
             }
         }
     }
+    /// Whether the derivatives are wanted: when not, the kernels may skip computing them
+    /// (the forces are the same either way) and the `add_*_derivative` calls are ignored.
+    /// Default: wanted.
+    fn wants_tangent(&self) -> bool {
+        true
+    }
     /// The friction anchor of `node` at the last converged increment.
     fn committed_anchor(&self, node: usize) -> FrictionAnchor;
     /// Record the trial friction anchor of `node` (committed only if the increment converges).
@@ -196,7 +202,8 @@ impl From<([usize; 2], f64)> for ContactElement {
     }
 }
 
-/// The normal contact of `el` at `positions`, on its Hermite shape or its chord: `Err` with
+/// The normal contact of `el` at `positions`, on its Hermite shape (its derivatives only
+/// with `tangent`) or its chord: `Err` with
 /// the nodal reactions (k·D·max(δ, 0), for output) when no part of it touches, else `Ok`
 /// with the contact written into `out`. An element clear of a plane seabed by more than its
 /// reach is settled by one bounding test ([`certainly_clear`]), nothing built or moved.
@@ -205,6 +212,7 @@ fn element_contact<S: SeabedSurface + ?Sized>(
     k: f64,
     positions: &[Vector3<f64>],
     el: &ContactElement,
+    tangent: bool,
     out: &mut ElementContact,
 ) -> Result<(), [f64; 2]> {
     let [n1, n2] = el.nodes;
@@ -223,6 +231,7 @@ fn element_contact<S: SeabedSurface + ?Sized>(
                 k,
                 el.offset_m,
                 el.line_ends,
+                tangent,
                 out,
             );
         }
@@ -386,7 +395,9 @@ pub fn assemble_line_seabed<S, A, I>(
     match load.friction {
         Some(friction) => {
             friction_pass(seabed, &friction, positions, scratch, out);
-            coupling_pass(scratch, out);
+            if out.wants_tangent() {
+                coupling_pass(scratch, out);
+            }
         }
         None => {
             for n in 0..positions.len() {
@@ -439,7 +450,7 @@ fn normal_pass<S, A, I>(
         }
         let c = &mut scratch.contacts[scratch.touching];
         // (The slot holds an earlier contact unless this one touches.)
-        let contact = element_contact(seabed, k, positions, el, c);
+        let contact = element_contact(seabed, k, positions, el, out.wants_tangent(), c);
         let reaction = match contact {
             Ok(()) => c.reaction_n_per_m,
             Err(reaction) => reaction,
@@ -473,6 +484,9 @@ fn add_contact_load<A: SeabedAssembly>(c: &ElementContact, el: &ContactElement, 
                 out.add_load(n, *dofs, &load);
             }
         }
+    }
+    if !out.wants_tangent() {
+        return;
     }
     if el.tangents.is_some() {
         out.add_element_load_derivative(pair, &c.d_force);
