@@ -266,7 +266,7 @@ fn count_block(
     );
     for run in &shared.runs {
         // To a whole number of lanes (see PAD): at most PAD steps past the run's end.
-        let r = run.start..run.start + (run.end - run.start).next_multiple_of(LANES);
+        let r = run.start..run.start + (run.end - run.start).next_multiple_of(STEP_LANES);
         corners_over_run(
             (m.local_per_curvature(run.lo), m.local_per_curvature(run.hi)),
             sign,
@@ -291,7 +291,7 @@ fn count_block(
 }
 
 /// Lanes of the vectorised corner loop (4 doubles with AVX2): [`PAD`] + 1.
-const LANES: usize = PAD + 1;
+const STEP_LANES: usize = PAD + 1;
 
 /// The per-step inputs of one run of steps (all of one length).
 struct RunInputs<'a> {
@@ -307,7 +307,7 @@ struct RunInputs<'a> {
 /// w, exactly [`PointStressModel::local_bending`] (`mix` = (1 − w)·a + w·b of each
 /// coefficient, times κ₁ and κ₂) and the corner sums of [`crate::wire_stress::corner_stresses`].
 ///
-/// The run's length is a whole number of [`LANES`] (see [`PAD`]). Each group of `LANES`
+/// The run's length is a whole number of [`STEP_LANES`] (see [`PAD`]). Each group of `STEP_LANES`
 /// steps is read into plain arrays, computed lane by lane and written back: the compiler
 /// makes one vector operation of each lane-wise operation (never reordering an operation
 /// of a step, so every stress is bit for bit the scalar one), and as every read of a group
@@ -321,7 +321,7 @@ fn corners_over_run(
     [s0, s1, s2, s3]: [&mut [f64]; 4],
 ) {
     let n = input.k1.len();
-    debug_assert_eq!(n % LANES, 0);
+    debug_assert_eq!(n % STEP_LANES, 0);
     let (k1, k2, w, mean, f) = (
         &input.k1[..n],
         &input.k2[..n],
@@ -330,10 +330,11 @@ fn corners_over_run(
         &input.friction[..n],
     );
     let (s0, s1, s2, s3) = (&mut s0[..n], &mut s1[..n], &mut s2[..n], &mut s3[..n]);
-    let lanes =
-        |x: &[f64], j: usize| -> [f64; LANES] { x[j..j + LANES].try_into().expect("LANES steps") };
+    let lanes = |x: &[f64], j: usize| -> [f64; STEP_LANES] {
+        x[j..j + STEP_LANES].try_into().expect("STEP_LANES steps")
+    };
     let mut j = 0;
-    while j + LANES <= n {
+    while j + STEP_LANES <= n {
         let (k1, k2, w, mean, f) = (
             lanes(k1, j),
             lanes(k2, j),
@@ -341,8 +342,8 @@ fn corners_over_run(
             lanes(mean, j),
             lanes(f, j),
         );
-        let mut out = [[0.0; LANES]; 4];
-        for i in 0..LANES {
+        let mut out = [[0.0; STEP_LANES]; 4];
+        for i in 0..STEP_LANES {
             let (v, w) = (1.0 - w[i], w[i]);
             let ln = (v * a[0] + w * b[0]) * k1[i] + (v * a[1] + w * b[1]) * k2[i];
             let lt = (v * a[2] + w * b[2]) * k1[i] + (v * a[3] + w * b[3]) * k2[i];
@@ -355,11 +356,11 @@ fn corners_over_run(
             out[2][i] = minus + lt;
             out[3][i] = minus - lt;
         }
-        s0[j..j + LANES].copy_from_slice(&out[0]);
-        s1[j..j + LANES].copy_from_slice(&out[1]);
-        s2[j..j + LANES].copy_from_slice(&out[2]);
-        s3[j..j + LANES].copy_from_slice(&out[3]);
-        j += LANES;
+        s0[j..j + STEP_LANES].copy_from_slice(&out[0]);
+        s1[j..j + STEP_LANES].copy_from_slice(&out[1]);
+        s2[j..j + STEP_LANES].copy_from_slice(&out[2]);
+        s3[j..j + STEP_LANES].copy_from_slice(&out[3]);
+        j += STEP_LANES;
     }
 }
 

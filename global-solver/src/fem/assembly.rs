@@ -3,9 +3,7 @@
 //! node by node, so the half-bandwidth is 11 and the cost is linear in the number of elements).
 
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
-use crate::fem::element::{
-    element_response, element_response_into, ElementResponse, SectionForces,
-};
+use crate::fem::element::{element_response_with, ElementResponse, LocalForce, SectionForces};
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::fem::state::{ElementState, LineState, NodeState, StateStore};
@@ -139,6 +137,49 @@ pub fn assemble_for(
     loads: &[&dyn ElementLoad],
     out: &mut Assembly,
 ) {
+    let (loads, extra) = (loads, ExtraForces(&[]));
+    assemble_with(
+        want,
+        line,
+        config,
+        state,
+        point_load_factors,
+        (loads, extra),
+        out,
+    );
+}
+
+/// [`assemble_for`] with a further local force per element (`local_forces`, one per
+/// element, or empty for none: the stiffness-proportional damping of the dynamics),
+/// transformed with the element's elastic force ([`element_response_with`]). It enters the
+/// residual and the tangent; `internal_force` and the force scales stay the elastic forces'
+/// (the extra force's own nodal force, [`LocalForce::global_force`], taken back out).
+#[allow(clippy::too_many_arguments)] // the assembly's inputs, each one thing
+pub(crate) fn assemble_with_local_forces(
+    want: Want,
+    line: &LineModel,
+    config: &Configuration,
+    state: &mut LineState,
+    point_load_factors: &[f64],
+    loads: &[&dyn ElementLoad],
+    local_forces: &[LocalForce],
+    out: &mut Assembly,
+) {
+    debug_assert!(local_forces.is_empty() || local_forces.len() == line.elements.len());
+    let terms = (loads, ExtraForces(local_forces));
+    assemble_with(want, line, config, state, point_load_factors, terms, out);
+}
+
+/// The body of [`assemble_for`] and [`assemble_with_local_forces`].
+fn assemble_with(
+    want: Want,
+    line: &LineModel,
+    config: &Configuration,
+    state: &mut LineState,
+    point_load_factors: &[f64],
+    loads: ElementTerms,
+    out: &mut Assembly,
+) {
     out.evaluated = want;
     out.residual.iter_mut().for_each(|x| *x = 0.0);
     let n = out.residual.len();
@@ -170,7 +211,7 @@ fn add_elements(
     line: &LineModel,
     config: &Configuration,
     state: &mut LineState,
-    loads: &[&dyn ElementLoad],
+    (loads, extra): ElementTerms,
     parallel: bool,
     want: Want,
     out: &mut Assembly,
@@ -188,15 +229,24 @@ fn add_elements(
             .enumerate()
         {
             let nodes = line.element_nodes(config, ei);
-            element_response_into(
+            element_response_with(
                 &nodes,
                 &line.elements[ei].local,
-                &committed.sections,
-                &mut trial.sections,
+                (&committed.sections, &mut trial.sections),
                 want,
+                extra.of(ei),
                 &mut r,
             );
-            add_element(line, config, loads, ei, &r, want, out, scales);
+            add_element(
+                line,
+                config,
+                (loads, extra.of(ei)),
+                ei,
+                &r,
+                want,
+                out,
+                scales,
+            );
         }
         return;
     }
@@ -209,54 +259,71 @@ fn add_elements(
             .zip(elements.committed[start..end].par_iter())
             .enumerate()
             .map(|(k, (trial, committed))| {
-                element_at(line, config, start + k, committed, trial, want)
+                let ei = start + k;
+                element_at(line, config, ei, (committed, trial), want, extra.of(ei))
             })
             .collect_into_vec(&mut buffer);
         for (k, r) in buffer.iter().enumerate() {
-            add_element(line, config, loads, start + k, r, want, out, scales);
+            let ei = start + k;
+            add_element(
+                line,
+                config,
+                (loads, extra.of(ei)),
+                ei,
+                r,
+                want,
+                out,
+                scales,
+            );
         }
     }
     out.element_buffer = ChunkBuffer(buffer);
 }
 
 /// The response of element `ei` in `config` (its section laws read `committed`, write
-/// `trial`), with its tangent when `want` asks for it.
+/// `trial`), with its tangent when `want` asks for it and its `extra` local force.
 fn element_at(
     line: &LineModel,
     config: &Configuration,
     ei: usize,
-    committed: &ElementState,
-    trial: &mut ElementState,
+    (committed, trial): (&ElementState, &mut ElementState),
     want: Want,
+    extra: Option<&LocalForce>,
 ) -> ElementResponse {
     let nodes = line.element_nodes(config, ei);
-    if want.tangent() {
-        return element_response(
-            &nodes,
-            &line.elements[ei].local,
-            &committed.sections,
-            &mut trial.sections,
-        );
-    }
     let mut r = ElementResponse::blank();
-    element_response_into(
+    element_response_with(
         &nodes,
         &line.elements[ei].local,
-        &committed.sections,
-        &mut trial.sections,
+        (&committed.sections, &mut trial.sections),
         want,
+        extra,
         &mut r,
     );
     r
 }
 
+/// The distributed loads of the elements and their extra local forces.
+type ElementTerms<'l, 'a> = (&'l [&'l dyn ElementLoad], ExtraForces<'a>);
+
+/// The extra local forces of the elements (none when empty).
+#[derive(Clone, Copy)]
+struct ExtraForces<'a>(&'a [LocalForce]);
+
+impl<'a> ExtraForces<'a> {
+    fn of(self, ei: usize) -> Option<&'a LocalForce> {
+        self.0.get(ei)
+    }
+}
+
 /// Add element `ei`'s response `r` (force, tangent when `want` asks, section forces, frame)
-/// and then its distributed `loads` to the system.
+/// and then its distributed `loads` to the system; `extra`: the local force transformed with
+/// the elastic one into `r` (its own nodal force is not internal force).
 #[allow(clippy::too_many_arguments)] // the element, its response and where it goes
 fn add_element(
     line: &LineModel,
     config: &Configuration,
-    loads: &[&dyn ElementLoad],
+    (loads, extra): (&[&dyn ElementLoad], Option<&LocalForce>),
     ei: usize,
     r: &ElementResponse,
     want: Want,
@@ -265,16 +332,24 @@ fn add_element(
 ) {
     let [n1, n2] = line.mesh.elements[ei].nodes;
     let dofs = [6 * n1, 6 * n2];
-    for (f, &o) in r.force.as_slice().chunks_exact(DOF_PER_NODE).zip(&dofs) {
+    let elastic = extra.map(|x| r.force - x.global_force);
+    let internal_force = elastic.as_ref().unwrap_or(&r.force);
+    for ((f, fi), &o) in r
+        .force
+        .as_slice()
+        .chunks_exact(DOF_PER_NODE)
+        .zip(internal_force.as_slice().chunks_exact(DOF_PER_NODE))
+        .zip(&dofs)
+    {
         let residual = &mut out.residual[o..o + DOF_PER_NODE];
         let internal = &mut out.internal_force[o..o + DOF_PER_NODE];
         for k in 0..DOF_PER_NODE {
             residual[k] += f[k];
-            internal[k] += f[k];
+            internal[k] += fi[k];
         }
         for k in 0..3 {
-            scales.force_n = scales.force_n.max(f[k].abs());
-            scales.moment_nm = scales.moment_nm.max(f[3 + k].abs());
+            scales.force_n = scales.force_n.max(fi[k].abs());
+            scales.moment_nm = scales.moment_nm.max(fi[3 + k].abs());
         }
     }
     if want.tangent() {

@@ -190,20 +190,63 @@ pub fn element_response_into(
     want: Want,
     r: &mut ElementResponse,
 ) {
+    element_response_with(nodes, props, (committed, trial), want, None, r);
+}
+
+/// [`element_response_into`] with an `extra` local force of the element (a viscous force in
+/// its co-rotated frame, [`LocalForce`]) transformed together with the elastic one: the
+/// global force and tangent are those of the local pair `(f_l + f_x, k_l + k_x)`, which is
+/// the sum of the two transformations (the transformation is linear in the local force and
+/// tangent, Battini & Pacoste 2002, eq. 38–60) at the cost of one. `r.local` stays the
+/// elastic response (the section forces an engineer reads).
+pub(crate) fn element_response_with(
+    nodes: &ElementNodes,
+    props: &LocalProperties,
+    (committed, trial): (
+        &[SectionState; GAUSS_POINTS],
+        &mut [SectionState; GAUSS_POINTS],
+    ),
+    want: Want,
+    extra: Option<&LocalForce>,
+    r: &mut ElementResponse,
+) {
     let frame = CorotatedFrame::new(nodes);
     let dl = frame.deformations(props.length_m);
     r.local = local_response_for(props, &dl, committed, trial, want);
     r.frame = frame.kin.rr;
     r.current_length_m = frame.kin.ln;
-    match want {
-        Want::Tangent => frame.write_global_force_and_tangent(
+    match (want, extra) {
+        (Want::Tangent, None) => frame.write_global_force_and_tangent(
             &r.local.force,
             &r.local.tangent,
             &mut r.force,
             &mut r.tangent,
         ),
-        Want::Residual => frame.write_global_force(&r.local.force, &mut r.force),
+        (Want::Tangent, Some(x)) => frame.write_global_force_and_tangent(
+            &(r.local.force + x.force),
+            &(r.local.tangent + x.tangent),
+            &mut r.force,
+            &mut r.tangent,
+        ),
+        (Want::Residual, None) => frame.write_global_force(&r.local.force, &mut r.force),
+        (Want::Residual, Some(x)) => {
+            frame.write_global_force(&(r.local.force + x.force), &mut r.force)
+        }
     }
+}
+
+/// A force acting on an element's local deformations `[ū, θ̄₁, θ̄₂]` besides the elastic
+/// one (the stiffness-proportional damping), with its derivative with respect to them, and
+/// the global nodal force it makes on its own (to keep it apart in the bookkeeping).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct LocalForce {
+    /// `[N, m₁, m₂]` (N, N·m).
+    pub force: SVector<f64, 7>,
+    /// Its derivative with respect to the local deformations (zero when only the residual
+    /// is wanted).
+    pub tangent: SMatrix<f64, 7, 7>,
+    /// [`CorotatedFrame::write_global_force`] of `force`.
+    pub global_force: Vector12,
 }
 
 impl ElementResponse {

@@ -7,9 +7,9 @@ pub(crate) mod local;
 pub(crate) mod spin_map;
 
 pub use corotational::{
-    element_response, element_response_into, CorotatedFrame, ElementNodes, ElementResponse,
-    Matrix12, Vector12,
+    element_response, CorotatedFrame, ElementNodes, ElementResponse, Matrix12, Vector12,
 };
+pub(crate) use corotational::{element_response_with, LocalForce};
 pub use local::{LocalProperties, GAUSS_XI};
 
 use nalgebra::Vector3;

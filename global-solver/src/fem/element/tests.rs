@@ -2,6 +2,7 @@
 //! and the analytic tangent equals a central finite difference of the internal force.
 
 use super::*;
+use crate::fem::evaluation::Want;
 use crate::fem::rotation::exp_map;
 use crate::fem::section_law::SectionLaw;
 use nalgebra::UnitQuaternion;
@@ -154,4 +155,75 @@ fn tangent_matches_finite_difference_under_large_skew_bending() {
         worst = worst.max((fd - r.tangent.column(k)).amax());
     }
     assert!(worst < 1e-8 * scale, "error {worst:e} (scale {scale:e})");
+}
+
+/// A viscous-like local force and tangent on the 7 local deformations (non-symmetric, every
+/// entry set), for the fused transformation checks.
+fn local_extra() -> LocalForce {
+    let force = nalgebra::SVector::<f64, 7>::from_fn(|i, _| 1.0e3 * (i as f64 - 2.5));
+    let tangent = nalgebra::SMatrix::<f64, 7, 7>::from_fn(|i, j| {
+        1.0e4 * ((i + 1) as f64) / ((j + 2) as f64) + if i == j { 5.0e5 } else { 0.0 }
+    });
+    LocalForce {
+        force,
+        tangent,
+        global_force: Vector12::zeros(),
+    }
+}
+
+/// The force-only transformation is the force of the full one bit for bit (the damping
+/// keeps its own nodal force apart with it; residual-only evaluations use it).
+#[test]
+fn global_force_is_the_force_of_the_full_transformation() {
+    let x = local_extra();
+    for n in [
+        deformed(),
+        rigid(Vector3::new(1.0, -2.0, 0.5), Vector3::new(0.4, 0.2, -0.3)),
+    ] {
+        let frame = CorotatedFrame::new(&n);
+        let (f, _) = frame.global_force_and_tangent(&x.force, &x.tangent);
+        let mut g = Vector12::zeros();
+        frame.write_global_force(&x.force, &mut g);
+        assert_eq!(g, f);
+    }
+}
+
+/// An extra local force transformed with the elastic one (one transformation of the sum,
+/// as the dynamics assembles the stiffness-proportional damping) gives the sum of the two
+/// transformations: force and tangent to 1e-13 of their largest entries (the
+/// transformation is linear in the local pair; only the rounding differs); the elastic
+/// local response is unchanged, and a residual-only evaluation gives the same force bit
+/// for bit.
+#[test]
+fn extra_local_force_is_transformed_as_the_sum_of_both() {
+    let x = local_extra();
+    for n in [
+        deformed(),
+        rigid(Vector3::zeros(), Vector3::new(0.4, 0.2, -0.3)),
+    ] {
+        let elastic = respond(&n);
+        let (fx, kx) = CorotatedFrame::new(&n).global_force_and_tangent(&x.force, &x.tangent);
+        let fused_for = |want: Want| {
+            let mut r = ElementResponse::blank();
+            let mut trial = Default::default();
+            element_response_with(
+                &n,
+                &props(),
+                (&Default::default(), &mut trial),
+                want,
+                Some(&x),
+                &mut r,
+            );
+            r
+        };
+        let fused = fused_for(Want::Tangent);
+        let (f_sum, k_sum) = (elastic.force + fx, elastic.tangent + kx);
+        let ef = (fused.force - f_sum).amax() / f_sum.amax();
+        let ek = (fused.tangent - k_sum).amax() / k_sum.amax();
+        assert!(ef < 1e-13 && ek < 1e-13, "force {ef:e}, tangent {ek:e}");
+        assert!(fx.amax() > 1e-3 * f_sum.amax() && kx.amax() > 1e-3 * k_sum.amax());
+        assert_eq!(fused.local.force, elastic.local.force);
+        assert_eq!(fused.local.tangent, elastic.local.tangent);
+        assert_eq!(fused_for(Want::Residual).force, fused.force);
+    }
 }

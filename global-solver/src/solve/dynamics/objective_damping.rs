@@ -19,6 +19,12 @@
 //! - the tangent is exact: `∂ḋ₁/∂q = γ/(βΔt)·∂d/∂q`, so `∂f/∂q` is the co-rotational
 //!   tangent of the local pair `(f_v, γ/(βΔt)·a₁·K_l)`, frame variation included.
 //!
+//! The viscous force is handed to the assembly in the element's local frame
+//! ([`ObjectiveDamping::local_forces`]) and transformed with the element's elastic force:
+//! the co-rotational transformation is linear in the local force and tangent, so one
+//! transformation of the sum is the sum of the two, and the frame's tangent is built once
+//! per element instead of twice.
+//!
 //! Cable modes (stiffness from the tension, not the material) get no stiffness-proportional
 //! damping: a tensioned chord that rotates rigidly dissipates nothing. Their damping is the
 //! mass part `a₀·M` and the hydrodynamic drag.
@@ -26,7 +32,7 @@
 use super::scheme::Coefficients;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
-use crate::fem::element::{element_response, CorotatedFrame, Vector12};
+use crate::fem::element::{element_response, CorotatedFrame, LocalForce, Vector12};
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::fem::state::LineState;
@@ -148,34 +154,26 @@ impl ObjectiveDamping {
         self.trial_power_w = self.committed_power_w;
     }
 
-    /// Add the damping force at the end of a step of length `dt` from the committed state
-    /// to `config` into `out.residual`, and its derivative into `out.tangent`; remembers
-    /// the element rates as the trial state.
-    pub fn add_to(
+    /// The damping force at the end of a step of length `dt` from the committed state to
+    /// `config`, per element in its co-rotated frame, into `out` (one per element): the
+    /// local viscous force `f_v = a₁·K_l·ḋ₁`, its derivative `γ/(βΔt)·a₁·K_l` with respect to
+    /// the local deformations (when `want` asks for the tangent; zero otherwise), and its
+    /// global nodal force. Remembers the element rates, the nodal damping force and the power
+    /// as the trial state. The assembly transforms `f_v` with the element's elastic force
+    /// ([`crate::fem::assembly::assemble_with_local_forces`]), so the frame's tangent is
+    /// built once per element.
+    pub(crate) fn local_forces(
         &mut self,
         line: &LineModel,
         config: &Configuration,
-        c: &Coefficients,
-        dt: f64,
-        out: &mut Assembly,
-    ) {
-        self.add_to_for(line, config, c, dt, Want::Tangent, out);
-    }
-
-    /// [`Self::add_to`], the derivative only when `want` asks for it (the force and the
-    /// trial state are the same either way).
-    pub(crate) fn add_to_for(
-        &mut self,
-        line: &LineModel,
-        config: &Configuration,
-        c: &Coefficients,
-        dt: f64,
+        (c, dt): (&Coefficients, f64),
         want: Want,
-        out: &mut Assembly,
+        out: &mut Vec<LocalForce>,
     ) {
         let c_d = c.gamma / (c.beta * dt);
         self.trial_force.iter_mut().for_each(|f| *f = 0.0);
         self.trial_power_w = 0.0;
+        out.clear();
         for e in 0..line.elements.len() {
             let frame = element_frame(line, config, e);
             let s0 = &self.committed[e];
@@ -193,19 +191,46 @@ impl ObjectiveDamping {
             let cl = &self.local_damping[e];
             let fv = cl * s.rate;
             self.trial_power_w += fv.dot(&s.rate);
-            if want.tangent() {
-                let (force, tangent) = frame.global_force_and_tangent(&fv, &(cl * c_d));
-                add_force(line, e, &force, &mut self.trial_force);
-                add_force(line, e, &force, &mut out.residual);
-                add_tangent(line, e, &tangent, &mut out.tangent);
-            } else {
-                let mut force = Vector12::zeros();
-                frame.write_global_force(&fv, &mut force);
-                add_force(line, e, &force, &mut self.trial_force);
-                add_force(line, e, &force, &mut out.residual);
-            }
+            let mut global_force = Vector12::zeros();
+            frame.write_global_force(&fv, &mut global_force);
+            add_force(line, e, &global_force, &mut self.trial_force);
+            out.push(LocalForce {
+                force: fv,
+                tangent: if want.tangent() {
+                    cl * c_d
+                } else {
+                    Matrix7::zeros()
+                },
+                global_force,
+            });
             self.trial[e] = s;
         }
+    }
+
+    /// The damping force of a step (as [`Self::local_forces`]) transformed on its own and
+    /// added to `out`'s residual and tangent, for a caller that assembles it apart from the
+    /// elements.
+    pub fn add_to(
+        &mut self,
+        line: &LineModel,
+        config: &Configuration,
+        c: &Coefficients,
+        dt: f64,
+        out: &mut Assembly,
+    ) {
+        let mut local = Vec::with_capacity(line.elements.len());
+        self.local_forces(line, config, (c, dt), Want::Tangent, &mut local);
+        for (e, x) in local.iter().enumerate() {
+            let (force, tangent) =
+                element_frame(line, config, e).global_force_and_tangent(&x.force, &x.tangent);
+            add_force(line, e, &force, &mut out.residual);
+            add_tangent(line, e, &tangent, &mut out.tangent);
+        }
+    }
+
+    /// The nodal damping force at the last evaluation (6 per node).
+    pub(crate) fn trial_force(&self) -> &[f64] {
+        &self.trial_force
     }
 
     /// The last evaluation becomes the start of the next step.

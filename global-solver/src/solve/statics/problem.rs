@@ -2,8 +2,9 @@
 //! loads, and any further distributed loads plugged in as [`ElementLoad`]s.
 
 use super::newton::{LoadScale, NewtonSystem};
-use crate::fem::assembly::{assemble_for, Assembly};
+use crate::fem::assembly::{assemble_with_local_forces, Assembly};
 use crate::fem::configuration::Configuration;
+use crate::fem::element::LocalForce;
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::fem::state::LineState;
@@ -57,8 +58,17 @@ impl StaticProblem<'_> {
     }
 }
 
-impl NewtonSystem for StaticProblem<'_> {
-    fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
+impl StaticProblem<'_> {
+    /// [`NewtonSystem::evaluate_for`] with a further local force per element (the dynamics'
+    /// stiffness-proportional damping; empty for none), assembled with the elements'
+    /// elastic forces ([`assemble_with_local_forces`]).
+    pub(crate) fn evaluate_with_local_forces(
+        &mut self,
+        config: &Configuration,
+        local_forces: &[LocalForce],
+        out: &mut Assembly,
+        want: Want,
+    ) {
         let weight = Weight {
             factor: self.weight_factor,
             buoyancy: !self.buoyancy_elsewhere,
@@ -71,15 +81,22 @@ impl NewtonSystem for StaticProblem<'_> {
             loads.push(drag);
         }
         loads.extend(self.extra_loads.iter().map(|b| b.as_ref()));
-        assemble_for(
+        assemble_with_local_forces(
             want,
             self.line,
             config,
             &mut self.state,
             &self.point_load_factors,
             &loads,
+            local_forces,
             out,
         );
+    }
+}
+
+impl NewtonSystem for StaticProblem<'_> {
+    fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
+        self.evaluate_with_local_forces(config, &[], out, want);
     }
 
     fn constrained(&self) -> &[bool] {

@@ -31,11 +31,12 @@ use super::mass::{has_added_mass, lumped_mass_in_sea, ElementMass, NodalMass};
 use super::scheme::Coefficients;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+use crate::fem::element::LocalForce;
 use crate::fem::evaluation::Want;
 use crate::fem::rotation::inverse_tangent;
 use crate::solve::linear::{LineFactorisation, LineMatrix};
 use crate::solve::statics::newton::NewtonScratch;
-use crate::solve::statics::{NewtonSystem, StaticProblem};
+use crate::solve::statics::StaticProblem;
 use nalgebra::Vector3;
 
 #[cfg(test)]
@@ -339,6 +340,9 @@ struct Work {
     previous: Option<(f64, Vec<f64>)>,
     /// The predictor's chord-length correction: its per-run data and buffers.
     chords: ChordWork,
+    /// The elements' local damping forces of the last evaluation (stiffness part of the
+    /// Rayleigh damping; empty without it).
+    damping_local: Vec<LocalForce>,
 }
 
 /// What the chord-length correction ([`super::chord_projection`]) needs: the bending
@@ -537,11 +541,12 @@ impl<'a> DynamicProblem<'a> {
     fn evaluate_static(
         &mut self,
         config: &Configuration,
-        velocity: &[f64],
+        (velocity, damping): (&[f64], &[LocalForce]),
         want: Want,
         out: &mut Assembly,
     ) {
-        self.statics.evaluate_for(config, out, want);
+        self.statics
+            .evaluate_with_local_forces(config, damping, out, want);
         let ctx = LoadContext {
             time_s: self.step.time_s,
             config,

@@ -25,7 +25,7 @@ impl DynamicProblem<'_> {
         self.update_mass(config, t0);
         let velocity = vec![0.0; n];
         self.step.time_s = t0;
-        self.evaluate_static(config, &velocity, Want::Residual, work);
+        self.evaluate_static(config, (&velocity, &[]), Want::Residual, work);
         let residual = work.residual.clone();
         let mut acceleration = vec![0.0; n];
         let mut velocity = velocity;

@@ -265,15 +265,28 @@ impl NewtonSystem for DynamicProblem<'_> {
     /// iteration matrix `K + c_d·C + c_m·M`.
     fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
         self.kinematics(config);
-        let v1 = std::mem::take(&mut self.work.v1);
-        self.evaluate_static(config, &v1, want, out);
-        self.work.v1 = v1;
-        let n = self.ndof();
-        self.work.static_residual.clear();
-        self.work.static_residual.extend_from_slice(&out.residual);
-
         let c = self.coefficients;
         let dt = self.step.dt;
+        // The stiffness part of the damping per element, assembled with the elastic forces.
+        let mut damping = std::mem::take(&mut self.work.damping_local);
+        damping.clear();
+        if let Some(k) = &mut self.damping.stiffness_part {
+            k.local_forces(self.statics.line, config, (&c, dt), want, &mut damping);
+        }
+        let v1 = std::mem::take(&mut self.work.v1);
+        self.evaluate_static(config, (&v1, &damping), want, out);
+        self.work.v1 = v1;
+        self.work.damping_local = damping;
+        let n = self.ndof();
+        // f_int − f_ext without the damping force.
+        self.work.static_residual.clear();
+        self.work.static_residual.extend_from_slice(&out.residual);
+        if let Some(k) = &self.damping.stiffness_part {
+            for (r, f) in self.work.static_residual.iter_mut().zip(k.trial_force()) {
+                *r -= f;
+            }
+        }
+
         let ratio = (1.0 - c.alpha_m) / (1.0 - c.alpha_f);
         let c_m = c.mass_factor(dt) / c.stiffness_factor();
         let c_d = c.gamma / (c.beta * dt);
@@ -293,9 +306,6 @@ impl NewtonSystem for DynamicProblem<'_> {
             for (r, mv) in out.residual.iter_mut().zip(&inertia) {
                 *r += a0 * mv;
             }
-        }
-        if let Some(k) = &mut self.damping.stiffness_part {
-            k.add_to_for(self.statics.line, config, &c, dt, want, out);
         }
         self.work.inertia = inertia;
         if !want.tangent() {
