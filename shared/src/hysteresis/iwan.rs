@@ -183,7 +183,7 @@ impl IwanLaw {
         respond_with(
             self.elastic_stiffness_nm2,
             &self.slip_curvature_per_m,
-            |j| self.element_stiffness_nm2[j],
+            self.element_stiffness_nm2.iter().copied(),
             committed,
             curvature,
             trial,
@@ -195,19 +195,21 @@ impl IwanLaw {
     pub fn dissipation(&self, committed: &IwanState, trial: &IwanState) -> f64 {
         dissipation_with(
             &self.slip_curvature_per_m,
-            |j| self.element_stiffness_nm2[j],
+            self.element_stiffness_nm2.iter().copied(),
             committed,
             trial,
         )
     }
 }
 
-/// The common response of a parallel set of elements with stiffness `k(j)`.
+/// The common response of a parallel set of elements whose stiffnesses k_j are the items of
+/// `stiffness` (one per slip curvature, in element order; an iterator so that a caller mixing
+/// two stiffness rows pays no index or bounds check per element).
 #[inline]
 pub(crate) fn respond_with(
     elastic_stiffness: f64,
     slip: &[f64],
-    k: impl Fn(usize) -> f64,
+    stiffness: impl Iterator<Item = f64>,
     committed: &IwanState,
     curvature: [f64; 2],
     trial: &mut IwanState,
@@ -228,10 +230,9 @@ pub(crate) fn respond_with(
         .plastic_curvature_per_m
         .iter()
         .zip(trial.plastic_curvature_per_m.iter_mut());
-    for (j, (&slip_j, (&old, new))) in slip.iter().zip(pairs).enumerate() {
+    for ((&slip_j, (&old, new)), kj) in slip.iter().zip(pairs).zip(stiffness) {
         let r = element_return(curvature, old, slip_j);
         *new = r.plastic;
-        let kj = k(j);
         m[0] += kj * r.elastic[0];
         m[1] += kj * r.elastic[1];
         add_scaled(&mut t, kj, &r.tangent);
@@ -242,20 +243,36 @@ pub(crate) fn respond_with(
     }
 }
 
-/// Σ_j k(j)·κ_j·|Δκp_j|, J/m.
+/// Σ_j k_j·κ_j·|Δκp_j|, J/m, with k_j the items of `stiffness` (one per slip curvature).
+/// |Δκp_j| is `hypot` of the slip's components, taken as exactly 0 for a stuck element and as
+/// the other component's magnitude when one component is 0 (what `hypot` returns there,
+/// C99 Annex F.9.4.3, so the sum is unchanged bit for bit and most elements skip the call).
 #[inline]
 pub(crate) fn dissipation_with(
     slip: &[f64],
-    k: impl Fn(usize) -> f64,
+    stiffness: impl Iterator<Item = f64>,
     committed: &IwanState,
     trial: &IwanState,
 ) -> f64 {
+    let n = slip.len();
+    let before = &committed.plastic_curvature_per_m[..n];
+    let after = &trial.plastic_curvature_per_m[..n];
     slip.iter()
-        .enumerate()
-        .map(|(j, &kj_slip)| {
-            let a = committed.plastic_curvature_per_m[j];
-            let b = trial.plastic_curvature_per_m[j];
-            k(j) * kj_slip * (b[0] - a[0]).hypot(b[1] - a[1])
-        })
+        .zip(stiffness)
+        .zip(before.iter().zip(after))
+        .map(|((&kj_slip, k), (a, b))| k * kj_slip * slip_length(b[0] - a[0], b[1] - a[1]))
         .sum()
+}
+
+/// `x.hypot(y)`, bit for bit, without the call when a component is 0 (C99 Annex F.9.4.3:
+/// hypot(x, ±0) = |x|).
+#[inline]
+fn slip_length(x: f64, y: f64) -> f64 {
+    if y == 0.0 {
+        x.abs()
+    } else if x == 0.0 {
+        y.abs()
+    } else {
+        x.hypot(y)
+    }
 }

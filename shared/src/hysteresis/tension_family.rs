@@ -311,12 +311,28 @@ impl TensionFamilyLaw {
         TensionBracket::locate_blended(&self.tensions_n, tension_n)
     }
 
+    /// The stiffness rows k_j(T_lo) and k_j(T_hi) of the bracket's two cases, N·m², each
+    /// `element_count()` long (cut once per call, so that the slider loops zip them without an
+    /// index or bounds check per element).
     #[inline]
-    fn element_stiffness(&self, b: TensionBracket, j: usize) -> f64 {
+    fn stiffness_rows(&self, b: TensionBracket) -> (&[f64], &[f64]) {
         let n = self.element_count();
-        let lo = self.element_stiffness_nm2[b.lo * n + j];
-        let hi = self.element_stiffness_nm2[b.hi * n + j];
-        b.mix(lo, hi)
+        let row = |c: usize| &self.element_stiffness_nm2[c * n..(c + 1) * n];
+        (row(b.lo), row(b.hi))
+    }
+
+    /// k_j(T) = (1 − w)·k_j(T_lo) + w·k_j(T_hi) of each element, in element order.
+    #[inline]
+    fn element_stiffnesses(&self, b: TensionBracket) -> impl Iterator<Item = f64> + '_ {
+        let (lo, hi) = self.stiffness_rows(b);
+        lo.iter().zip(hi).map(move |(&l, &h)| b.mix(l, h))
+    }
+
+    /// Δk_j = k_j(T_hi) − k_j(T_lo) of each element, in element order.
+    #[inline]
+    fn stiffness_differences(&self, b: TensionBracket) -> impl Iterator<Item = f64> + '_ {
+        let (lo, hi) = self.stiffness_rows(b);
+        lo.iter().zip(hi).map(|(&l, &h)| h - l)
     }
 
     #[inline]
@@ -330,19 +346,13 @@ impl TensionFamilyLaw {
     /// Stiffness k_j(T) of each element at effective tension `tension_n`, N·m² (allocates;
     /// for reports and tests).
     pub fn element_stiffnesses_nm2(&self, tension_n: f64) -> Vec<f64> {
-        let b = self.bracket(tension_n);
-        (0..self.element_count())
-            .map(|j| self.element_stiffness(b, j))
-            .collect()
+        self.element_stiffnesses(self.bracket(tension_n)).collect()
     }
 
     /// Initial (all-stick) bending stiffness at effective tension `tension_n`, N·m².
     pub fn initial_stiffness_nm2(&self, tension_n: f64) -> f64 {
         let b = self.bracket(tension_n);
-        self.elastic_stiffness(b)
-            + (0..self.element_count())
-                .map(|j| self.element_stiffness(b, j))
-                .sum::<f64>()
+        self.elastic_stiffness(b) + self.element_stiffnesses(b).sum::<f64>()
     }
 
     /// Trial response at curvature vector `curvature` (1/m) and effective tension `tension_n`
@@ -360,7 +370,7 @@ impl TensionFamilyLaw {
         respond_with(
             self.elastic_stiffness(b),
             &self.slip_curvature_per_m,
-            |j| self.element_stiffness(b, j),
+            self.element_stiffnesses(b),
             committed,
             curvature,
             trial,
@@ -386,11 +396,9 @@ impl TensionFamilyLaw {
         let n = self.element_count();
         let ds = (self.elastic_stiffness_nm2[b.hi] - self.elastic_stiffness_nm2[b.lo]) * dw;
         let mut d = [ds * curvature[0], ds * curvature[1]];
-        for j in 0..n {
-            let dk = (self.element_stiffness_nm2[b.hi * n + j]
-                - self.element_stiffness_nm2[b.lo * n + j])
-                * dw;
-            let p = trial.plastic_curvature_per_m[j];
+        let plastic = &trial.plastic_curvature_per_m[..n];
+        for (dk, p) in self.stiffness_differences(b).zip(plastic) {
+            let dk = dk * dw;
             d[0] += dk * (curvature[0] - p[0]);
             d[1] += dk * (curvature[1] - p[1]);
         }
@@ -424,20 +432,21 @@ impl TensionFamilyLaw {
         let k2 = curvature[0] * curvature[0] + curvature[1] * curvature[1];
         let mut delta_psi = 0.5 * ds * k2;
         let mut grad = [ds * curvature[0], ds * curvature[1]];
-        for j in 0..n {
-            let dk =
-                self.element_stiffness_nm2[b.hi * n + j] - self.element_stiffness_nm2[b.lo * n + j];
-            let p = trial.plastic_curvature_per_m[j];
-            let e = [curvature[0] - p[0], curvature[1] - p[1]];
-            delta_psi += 0.5 * dk * (e[0] * e[0] + e[1] * e[1]);
-            let slipping = committed
-                .plastic_curvature_per_m
-                .get(j)
-                .is_some_and(|c| *c != p);
-            if !slipping {
-                grad[0] += dk * e[0];
-                grad[1] += dk * e[1];
-            }
+        let plastic = &trial.plastic_curvature_per_m[..n];
+        let (lo, hi) = self.stiffness_rows(b);
+        // A slider slips in this trial if its plastic curvature moved (`c != p` of the arrays,
+        // without the short circuit: same value); those past the end of a shorter committed
+        // state count as stuck.
+        let before = &committed.plastic_curvature_per_m;
+        let m = before.len().min(n);
+        let rows = lo[..m].iter().zip(&hi[..m]).zip(&plastic[..m]);
+        for (((&l, &h), p), c) in rows.zip(&before[..m]) {
+            let slipping = (c[0] != p[0]) | (c[1] != p[1]);
+            add_energy_term(h - l, curvature, p, !slipping, &mut delta_psi, &mut grad);
+        }
+        let rows = lo[m..].iter().zip(&hi[m..]).zip(&plastic[m..]);
+        for ((&l, &h), p) in rows {
+            add_energy_term(h - l, curvature, p, true, &mut delta_psi, &mut grad);
         }
         EnergyTensionDerivatives {
             dpsi_dt: dw * delta_psi,
@@ -452,7 +461,7 @@ impl TensionFamilyLaw {
         let b = self.bracket(tension_n);
         dissipation_with(
             &self.slip_curvature_per_m,
-            |j| self.element_stiffness(b, j),
+            self.element_stiffnesses(b),
             committed,
             trial,
         )
@@ -465,9 +474,7 @@ impl TensionFamilyLaw {
     pub fn backbone_at(&self, tension_n: f64) -> Backbone {
         let b = self.bracket(tension_n);
         let s = self.elastic_stiffness(b);
-        let k: Vec<f64> = (0..self.element_count())
-            .map(|j| self.element_stiffness(b, j))
-            .collect();
+        let k: Vec<f64> = self.element_stiffnesses(b).collect();
         let mut curvature_per_m = vec![0.0];
         curvature_per_m.extend_from_slice(&self.slip_curvature_per_m);
         // One point beyond the last slip curvature so that the last segment has the final
@@ -490,5 +497,24 @@ impl TensionFamilyLaw {
             curvature_per_m,
             moment_nm,
         }
+    }
+}
+
+/// One slider's share of ΔΨ = ½·Δk_j·|κ − κp_j|² and, for a `stuck` one, of its curvature
+/// gradient Δk_j·(κ − κp_j) ([`TensionFamilyLaw::energy_tension_derivative`]).
+#[inline]
+fn add_energy_term(
+    dk: f64,
+    curvature: [f64; 2],
+    p: &[f64; 2],
+    stuck: bool,
+    delta_psi: &mut f64,
+    grad: &mut [f64; 2],
+) {
+    let e = [curvature[0] - p[0], curvature[1] - p[1]];
+    *delta_psi += 0.5 * dk * (e[0] * e[0] + e[1] * e[1]);
+    if stuck {
+        grad[0] += dk * e[0];
+        grad[1] += dk * e[1];
     }
 }
