@@ -267,7 +267,7 @@ pub(crate) fn dissipation_with(
 /// `x.hypot(y)`, bit for bit, without the call when a component is 0 (C99 Annex F.9.4.3:
 /// hypot(x, ±0) = |x|).
 #[inline]
-fn slip_length(x: f64, y: f64) -> f64 {
+pub(super) fn slip_length(x: f64, y: f64) -> f64 {
     if y == 0.0 {
         x.abs()
     } else if x == 0.0 {

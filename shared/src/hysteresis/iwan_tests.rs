@@ -333,3 +333,35 @@ fn zero_curvature_is_well_defined() {
     let r = lin.respond(&lin.initial_state(), [1e-3, -2e-3], &mut t);
     assert!((r.moment_nm[0] - 300.0).abs() < 1e-9 && (r.moment_nm[1] + 600.0).abs() < 1e-9);
 }
+
+/// The slip length of the dissipation skips `hypot` where a component is 0: it must equal
+/// `hypot` bit for bit everywhere (signed zeros, subnormals, huge, infinite and NaN values).
+#[test]
+fn slip_length_is_hypot_bit_for_bit() {
+    let values = [
+        0.0,
+        -0.0,
+        1e-3,
+        -2.5e-4,
+        5e-324,
+        -1e-310,
+        1.0,
+        3.0,
+        4.0,
+        1e300,
+        -1e308,
+        f64::MAX,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NAN,
+    ];
+    for &x in &values {
+        for &y in &values {
+            let (got, want) = (super::iwan::slip_length(x, y), x.hypot(y));
+            assert!(
+                got.to_bits() == want.to_bits() || (got.is_nan() && want.is_nan()),
+                "slip_length({x:e}, {y:e}) = {got:e}, hypot = {want:e}"
+            );
+        }
+    }
+}
