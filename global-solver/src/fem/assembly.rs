@@ -137,14 +137,15 @@ pub fn assemble_for(
     loads: &[&dyn ElementLoad],
     out: &mut Assembly,
 ) {
-    let (loads, extra) = (loads, ExtraForces(&[]));
-    assemble_with(
+    let no_local_forces = &[];
+    assemble_with_local_forces(
         want,
         line,
         config,
         state,
         point_load_factors,
-        (loads, extra),
+        loads,
+        no_local_forces,
         out,
     );
 }
@@ -170,7 +171,7 @@ pub(crate) fn assemble_with_local_forces(
     assemble_with(want, line, config, state, point_load_factors, terms, out);
 }
 
-/// The body of [`assemble_for`] and [`assemble_with_local_forces`].
+/// The body of [`assemble_with_local_forces`] (and so of [`assemble_for`]).
 fn assemble_with(
     want: Want,
     line: &LineModel,
