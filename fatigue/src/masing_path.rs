@@ -27,7 +27,12 @@ pub struct PointBackbone {
     /// One entry per segment: [from, to, intercept, slope], g(u) = intercept + slope·u on
     /// from ≤ u < to. The first segment starts at −∞
     /// and the last ends at +∞ (its slope continues), so a search never leaves the table.
+    /// Consecutive segments of the table on one line, the same intercept and slope bit for
+    /// bit (a flat slipping stretch: slope 0, the same stress at every knot), are one
+    /// segment here: every value is the same, and a history crosses fewer knots.
     segments: Vec<[f64; 4]>,
+    /// The segments between every two samples (unmerged), for [`Self::approx_eq`].
+    samples: Vec<[f64; 4]>,
 }
 
 impl PointBackbone {
@@ -53,7 +58,7 @@ impl PointBackbone {
             gs = vec![0.0, 0.0];
         }
         let n = xs.len() - 1;
-        let segments = (0..n)
+        let samples: Vec<[f64; 4]> = (0..n)
             .map(|i| {
                 let slope = (gs[i + 1] - gs[i]) / (xs[i + 1] - xs[i]);
                 let from = if i == 0 { f64::NEG_INFINITY } else { xs[i] };
@@ -61,7 +66,14 @@ impl PointBackbone {
                 [from, to, gs[i] - slope * xs[i], slope]
             })
             .collect();
-        PointBackbone { segments }
+        let mut segments: Vec<[f64; 4]> = Vec::with_capacity(n);
+        for &s in &samples {
+            match segments.last_mut() {
+                Some(last) if same_line(last, &s) => last[1] = s[1],
+                _ => segments.push(s),
+            }
+        }
+        PointBackbone { segments, samples }
     }
 
     /// g(u) for u ≥ 0, starting the segment search at `*seg` (updated): O(1) when the argument
@@ -111,18 +123,18 @@ impl PointBackbone {
 
     /// The same curve to `rel` relative (of the largest |value| and abscissa at the knots).
     pub fn approx_eq(&self, other: &PointBackbone, rel: f64) -> bool {
-        if self.segments.len() != other.segments.len() {
+        if self.samples.len() != other.samples.len() {
             return false;
         }
         let knot = |s: &[f64; 4]| (s[0].max(0.0), s[2] + s[3] * s[0].max(0.0));
         let (mut xs, mut gs, mut ss) = (0.0f64, 0.0f64, 0.0f64);
-        for s in &self.segments {
+        for s in &self.samples {
             let (x, g) = knot(s);
             xs = xs.max(x.abs());
             gs = gs.max(g.abs());
             ss = ss.max(s[3].abs());
         }
-        self.segments.iter().zip(&other.segments).all(|(a, b)| {
+        self.samples.iter().zip(&other.samples).all(|(a, b)| {
             let ((xa, ga), (xb, gb)) = (knot(a), knot(b));
             (xa - xb).abs() <= rel * xs
                 && (ga - gb).abs() <= rel * gs
@@ -135,6 +147,11 @@ impl PointBackbone {
         let mut s = 0;
         self.odd(x, &mut s)
     }
+}
+
+/// Whether two segments [from, to, intercept, slope] lie on one line, bit for bit.
+fn same_line(a: &[f64; 4], b: &[f64; 4]) -> bool {
+    a[2].to_bits() == b[2].to_bits() && a[3].to_bits() == b[3].to_bits()
 }
 
 /// Consecutive steps `start..end` of a history whose tension lies in the same bracket

@@ -511,4 +511,37 @@ mod tests {
             }
         }
     }
+
+    /// A backbone whose table has flat (slipping) stretches and a stretch on one line with
+    /// the same slope and intercept: its merged segments give every value of the unmerged
+    /// table bit for bit (at the knots, between them, on both sides of each, past the last,
+    /// and at ∞ and NaN), searched from every segment; and the flat stretches are merged.
+    #[test]
+    fn merged_segments_give_the_table_s_values() {
+        let x = [0.0, 1.0e-3, 2.0e-3, 3.0e-3, 4.0e-3, 5.0e-3, 6.0e-3, 7.0e-3];
+        let g = [0.0, 10.0e6, 20.0e6, 25.0e6, 25.0e6, 25.0e6, 25.0e6, 27.0e6];
+        let b = PointBackbone::new(&x, &g);
+        assert_eq!(b.samples.len(), 7);
+        assert!(b.segments.len() <= 5, "{} segments", b.segments.len());
+        let on_table = |u: f64| -> f64 {
+            let s = b
+                .samples
+                .iter()
+                .find(|s| u >= s[0] && u < s[1])
+                .unwrap_or(&b.samples[b.samples.len() - 1]);
+            s[2] + s[3] * u
+        };
+        let mut us: Vec<f64> = x
+            .iter()
+            .flat_map(|&k| [k, k.next_up(), k.next_down().max(0.0), k + 3.7e-4])
+            .collect();
+        us.extend([0.02, 1.0, f64::INFINITY, f64::NAN]);
+        for &u in &us {
+            for start in 0..b.segments.len() {
+                let mut seg = start;
+                let v = b.eval_from(u, &mut seg);
+                assert_eq!(v.to_bits(), on_table(u).to_bits(), "u = {u}, from {start}");
+            }
+        }
+    }
 }
