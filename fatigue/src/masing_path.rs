@@ -216,6 +216,9 @@ impl HeldSegment {
     }
 }
 
+/// Reversals a new [`MasingPath`] has room for before its stack grows.
+const STACK_ROOM: usize = 16;
+
 /// The turning-point memory of one point and its stress on each tabulated backbone.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MasingPath {
@@ -283,7 +286,9 @@ impl MasingPath {
     pub fn new(cases: usize) -> Self {
         MasingPath {
             cases,
-            stack: Vec::new(),
+            // Room for a few reversals (a path seldom holds more), so that the first
+            // reversals of a history do not grow the stack one by one.
+            stack: Vec::with_capacity(STACK_ROOM * (1 + cases)),
             depth: 0,
             previous_x: 0.0,
             direction: 0.0,

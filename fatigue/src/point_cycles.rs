@@ -154,21 +154,23 @@ fn run_points_in_blocks(
         .iter()
         .map(|&(p, _)| models[p].virgin_path())
         .collect();
-    let mut counters: Vec<[Rainflow; 4]> = vec![Default::default(); models.len()];
+    let mut counters: Vec<[Rainflow; 4]> = (0..models.len())
+        .map(|_| std::array::from_fn(|_| Rainflow::with_capacity(64)))
+        .collect();
     let mut totals = vec![CornerTotals::default(); models.len()];
     let mut shared = SharedBlock {
         n: 0,
-        k1: Vec::with_capacity(BLOCK),
-        k2: Vec::with_capacity(BLOCK),
-        mean: Vec::with_capacity(BLOCK),
-        w: Vec::with_capacity(BLOCK),
+        k1: Vec::with_capacity(BLOCK + PAD),
+        k2: Vec::with_capacity(BLOCK + PAD),
+        mean: Vec::with_capacity(BLOCK + PAD),
+        w: Vec::with_capacity(BLOCK + PAD),
         runs: Vec::new(),
     };
     let mut driving = Vec::with_capacity(BLOCK);
     let mut friction: [Vec<f64>; LANES] = std::array::from_fn(|_| Vec::with_capacity(BLOCK + PAD));
     let mut own = PointBlock {
-        friction: Vec::with_capacity(BLOCK),
-        corners: std::array::from_fn(|_| Vec::with_capacity(BLOCK)),
+        friction: Vec::with_capacity(BLOCK + PAD),
+        corners: std::array::from_fn(|_| Vec::with_capacity(BLOCK + PAD)),
     };
     let mut sink = |p: usize, corner: usize, c: Cycle, tot: &mut CornerTotals| {
         tot.damage[corner] += rule.cycle_damage(&c);

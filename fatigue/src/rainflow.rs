@@ -200,6 +200,15 @@ impl Rainflow {
         Self::default()
     }
 
+    /// A counter whose stack has room for `turning_points` before it grows (a stack seldom
+    /// holds more than a few dozen).
+    pub fn with_capacity(turning_points: usize) -> Self {
+        Rainflow {
+            turning: TurningPoints::new(),
+            stack: Vec::with_capacity(turning_points),
+        }
+    }
+
     /// Feed one sample; closed cycles (and the half cycles of step 5) go to `sink`.
     #[inline(always)]
     pub fn push(&mut self, x: f64, mut sink: impl FnMut(Cycle)) {
