@@ -167,16 +167,16 @@ pub(crate) struct BracketRun {
 /// The runs of one bracket of the steps `ts`, in order, into `runs` (cleared first).
 pub(crate) fn bracket_runs(ts: &[TensionBracket], runs: &mut Vec<BracketRun>) {
     runs.clear();
-    for (i, b) in ts.iter().enumerate() {
-        match runs.last_mut() {
-            Some(r) if (r.lo, r.hi) == (b.lo, b.hi) => r.end = i + 1,
-            _ => runs.push(BracketRun {
-                start: i,
-                end: i + 1,
-                lo: b.lo,
-                hi: b.hi,
-            }),
-        }
+    let mut start = 0;
+    while let Some(first) = ts.get(start) {
+        let (lo, hi) = (first.lo, first.hi);
+        let len = ts[start..]
+            .iter()
+            .position(|b| (b.lo, b.hi) != (lo, hi))
+            .unwrap_or(ts.len() - start);
+        let end = start + len;
+        runs.push(BracketRun { start, end, lo, hi });
+        start = end;
     }
 }
 

@@ -51,11 +51,16 @@ impl SharedBlock {
         self.k1.extend(k1.iter().map(|&x| x as f64));
         self.k2.clear();
         self.k2.extend(k2.iter().map(|&x| x as f64));
-        self.mean.clear();
-        self.mean.extend(br.iter().map(|b| model.mean_stress(b)));
         self.w.clear();
         self.w.extend(br.iter().map(|b| b.w));
         bracket_runs(br, &mut self.runs);
+        // model.mean_stress of each step, its two case stresses read once per run.
+        self.mean.clear();
+        for run in &self.runs {
+            let (a, b) = model.case_mean_stresses(run.lo, run.hi);
+            self.mean
+                .extend(br[run.start..run.end].iter().map(|t| t.mix(a, b)));
+        }
         self.n = br.len();
         for v in [&mut self.k1, &mut self.k2, &mut self.mean, &mut self.w] {
             v.resize(self.n + PAD, 0.0);

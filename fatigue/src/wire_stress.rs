@@ -365,6 +365,13 @@ impl PointStressModel {
         t.mix(self.mean_stress_pa[t.lo], self.mean_stress_pa[t.hi])
     }
 
+    /// The mean stresses of the layer's cases `lo` and `hi`, Pa (what [`Self::mean_stress`]
+    /// mixes at a bracket of those cases).
+    #[inline(always)]
+    pub(crate) fn case_mean_stresses(&self, lo: usize, hi: usize) -> (f64, f64) {
+        (self.mean_stress_pa[lo], self.mean_stress_pa[hi])
+    }
+
     /// The local bending stresses (normal, transverse) of the wire at the point for the
     /// curvature vector, Pa: n(φ)·κ₁ + n(φ − 90°)·κ₂ and t(φ)·κ₁ + t(φ − 90°)·κ₂.
     #[inline(always)]

@@ -373,7 +373,7 @@ fn segment_step<const MIXED: bool>(
 
 #[cfg(test)]
 mod tests {
-    use super::super::bracket_runs;
+    use super::super::{bracket_runs, BracketRun};
     use super::*;
 
     /// A small LCG in [0, 1).
@@ -543,5 +543,49 @@ mod tests {
                 assert_eq!(v.to_bits(), on_table(u).to_bits(), "u = {u}, from {start}");
             }
         }
+    }
+
+    /// `bracket_runs` is the grouping of the steps into maximal runs of one bracket (the
+    /// old step-by-step rule: a step extends the last run when its (lo, hi) is the run's):
+    /// runs of every length from 1, first and last steps alone, an empty history.
+    #[test]
+    fn bracket_runs_are_the_maximal_runs_of_one_bracket() {
+        let tensions = [0.0, 1.0, 2.0, 3.0];
+        let mut rng = Rng(11);
+        let ts: Vec<TensionBracket> = (0..3000)
+            .map(|i| {
+                let level = if i % 97 < 3 { -1.0 } else { 3.4 * rng.next() };
+                TensionBracket::locate(&tensions, if i % 5 == 0 { level } else { 1.5 })
+            })
+            .collect();
+        for len in [0, 1, 2, 17, 3000] {
+            let ts = &ts[..len];
+            let mut want: Vec<BracketRun> = Vec::new();
+            for (i, b) in ts.iter().enumerate() {
+                match want.last_mut() {
+                    Some(r) if (r.lo, r.hi) == (b.lo, b.hi) => r.end = i + 1,
+                    _ => want.push(BracketRun {
+                        start: i,
+                        end: i + 1,
+                        lo: b.lo,
+                        hi: b.hi,
+                    }),
+                }
+            }
+            let mut got = vec![want.first().copied().unwrap_or(BracketRun {
+                start: 9,
+                end: 9,
+                lo: 9,
+                hi: 9,
+            })];
+            bracket_runs(ts, &mut got);
+            assert_eq!(got, want, "{len} steps");
+        }
+        assert!(
+            ts.windows(2)
+                .filter(|w| (w[0].lo, w[0].hi) != (w[1].lo, w[1].hi))
+                .count()
+                > 500
+        );
     }
 }
