@@ -338,11 +338,23 @@ fn location(analysis: &FatigueAnalysis, cases: &[CaseHistory], node: usize) -> V
         })
         .collect();
     let mut out = Vec::with_capacity(analysis.layers.len() * analysis.points_around_circumference);
+    // Per case, the tension bracket of every step, shared by the layers whose families
+    // have the same tabulated tensions (the brackets depend on nothing else).
+    let mut bracket_sets: Vec<(&[f64], Vec<Vec<TensionBracket>>)> = Vec::new();
     for (li, layer) in analysis.layers.iter().enumerate() {
-        let brackets: Vec<Vec<TensionBracket>> = cases
-            .iter()
-            .map(|c| tension_brackets(&layer.family, &c.record.tension_n[node]))
-            .collect();
+        let tensions = &layer.family.tensions_n[..];
+        let set = match bracket_sets.iter().position(|(t, _)| *t == tensions) {
+            Some(set) => set,
+            None => {
+                let brackets = cases
+                    .iter()
+                    .map(|c| tension_brackets(&layer.family, &c.record.tension_n[node]))
+                    .collect();
+                bracket_sets.push((tensions, brackets));
+                bracket_sets.len() - 1
+            }
+        };
+        let brackets = &bracket_sets[set].1;
         let phis = point_angles_deg(analysis.points_around_circumference);
         // Per case: every point's corner totals.
         let per_case: Vec<Vec<CornerTotals>> = cases
