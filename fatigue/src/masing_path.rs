@@ -45,27 +45,30 @@ impl PointBackbone {
             .unwrap_or(1.0)
             .abs()
             .max(f64::MIN_POSITIVE);
-        let (mut xs, mut gs) = (Vec::with_capacity(x.len()), Vec::with_capacity(x.len()));
+        // The segment between each two kept samples (a sample is kept when it lies more
+        // than 1e-15·scale past the last kept one); the first starts at −∞, the last ends
+        // at +∞.
+        let mut samples: Vec<[f64; 4]> = Vec::with_capacity(x.len());
+        let mut kept: Option<(f64, f64)> = None;
         for (&xi, &gi) in x.iter().zip(g) {
-            if xs.last().is_none_or(|&l: &f64| xi - l > 1e-15 * scale) {
-                xs.push(xi);
-                gs.push(gi);
+            match kept {
+                Some((xl, _)) if !(xi - xl > 1e-15 * scale) => continue,
+                Some((xl, gl)) => {
+                    let slope = (gi - gl) / (xi - xl);
+                    samples.push([xl, xi, gl - slope * xl, slope]);
+                }
+                None => {}
             }
+            kept = Some((xi, gi));
         }
-        if xs.len() < 2 {
-            // A degenerate (single-point) table: a flat zero backbone.
-            xs = vec![0.0, 1.0];
-            gs = vec![0.0, 0.0];
+        if samples.is_empty() {
+            // A degenerate (single-point) table: a flat zero backbone (the samples (0, 0)
+            // and (1, 0)).
+            samples.push([0.0, 1.0, 0.0, 0.0]);
         }
-        let n = xs.len() - 1;
-        let samples: Vec<[f64; 4]> = (0..n)
-            .map(|i| {
-                let slope = (gs[i + 1] - gs[i]) / (xs[i + 1] - xs[i]);
-                let from = if i == 0 { f64::NEG_INFINITY } else { xs[i] };
-                let to = if i + 1 == n { f64::INFINITY } else { xs[i + 1] };
-                [from, to, gs[i] - slope * xs[i], slope]
-            })
-            .collect();
+        let n = samples.len();
+        samples[0][0] = f64::NEG_INFINITY;
+        samples[n - 1][1] = f64::INFINITY;
         let mut segments: Vec<[f64; 4]> = Vec::with_capacity(n);
         for &s in &samples {
             match segments.last_mut() {
