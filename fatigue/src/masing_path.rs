@@ -39,18 +39,22 @@ impl PointBackbone {
     /// From samples (x₀ = 0 < x₁ < …, at least two). Samples closer than 1e-15 of the last
     /// abscissa are merged (the first kept).
     pub fn new(x: &[f64], g: &[f64]) -> Self {
-        let scale = x
-            .last()
-            .copied()
-            .unwrap_or(1.0)
-            .abs()
-            .max(f64::MIN_POSITIVE);
+        Self::from_samples(x.last().copied(), x.iter().copied().zip(g.iter().copied()))
+    }
+
+    /// [`Self::new`] from the samples (x, g) in order, `last_x` the last abscissa of the
+    /// table (None: an empty table).
+    pub(crate) fn from_samples(
+        last_x: Option<f64>,
+        samples_xg: impl ExactSizeIterator<Item = (f64, f64)>,
+    ) -> Self {
+        let scale = last_x.unwrap_or(1.0).abs().max(f64::MIN_POSITIVE);
         // The segment between each two kept samples (a sample is kept when it lies more
         // than 1e-15·scale past the last kept one); the first starts at −∞, the last ends
         // at +∞.
-        let mut samples: Vec<[f64; 4]> = Vec::with_capacity(x.len());
+        let mut samples: Vec<[f64; 4]> = Vec::with_capacity(samples_xg.len());
         let mut kept: Option<(f64, f64)> = None;
-        for (&xi, &gi) in x.iter().zip(g) {
+        for (xi, gi) in samples_xg {
             match kept {
                 Some((xl, _)) if !(xi - xl > 1e-15 * scale) => continue,
                 Some((xl, gl)) => {

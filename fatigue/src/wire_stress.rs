@@ -152,13 +152,14 @@ fn point_backbone(psi_grid: &[f64], case: &LayerStress, psi_star: f64) -> PointB
     };
     let sign = if psi_star <= 90.0 { 1.0 } else { -1.0 };
     let scale = cos_star.abs().max(MIN_COS_PSI);
-    let x: Vec<f64> = case.curvature_per_m.iter().map(|k| k * scale).collect();
-    let g: Vec<f64> = case.bending_stress_pa[ra]
+    // PointBackbone::new(x, g) of x = κ·scale and g = sign·factor·((1 − w)·σ_a + w·σ_b),
+    // without collecting them.
+    let x = case.curvature_per_m.iter().map(|k| k * scale);
+    let g = case.bending_stress_pa[ra]
         .iter()
         .zip(&case.bending_stress_pa[rb])
-        .map(|(a, b)| sign * factor * ((1.0 - w) * a + w * b))
-        .collect();
-    PointBackbone::new(&x, &g)
+        .map(|(a, b)| sign * factor * ((1.0 - w) * a + w * b));
+    PointBackbone::from_samples(case.curvature_per_m.last().map(|k| k * scale), x.zip(g))
 }
 
 /// An angle folded into [0, 180] by ψ ↔ −ψ symmetry (and 360° periodicity).
