@@ -56,14 +56,15 @@ impl PointBackbone {
         let mut kept: Option<(f64, f64)> = None;
         for (xi, gi) in samples_xg {
             match kept {
-                Some((xl, _)) if !(xi - xl > 1e-15 * scale) => continue,
                 Some((xl, gl)) => {
-                    let slope = (gi - gl) / (xi - xl);
-                    samples.push([xl, xi, gl - slope * xl, slope]);
+                    if xi - xl > 1e-15 * scale {
+                        let slope = (gi - gl) / (xi - xl);
+                        samples.push([xl, xi, gl - slope * xl, slope]);
+                        kept = Some((xi, gi));
+                    }
                 }
-                None => {}
+                None => kept = Some((xi, gi)),
             }
-            kept = Some((xi, gi));
         }
         if samples.is_empty() {
             // A degenerate (single-point) table: a flat zero backbone (the samples (0, 0)
