@@ -16,7 +16,7 @@
 //! by the curvature component in the plane through the point, κ_φ = κ₁·cos φ + κ₂·sin φ.
 //! Its backbone, as a function of κ_φ, is the table's backbone at the point's angle ψ* from
 //! the plane in which the pipe bends, g(κ_φ) = σ_ψ*(κ_φ / cos ψ*) (interpolated between the
-//! table's ψ rows, cosine-weighted: [`point_backbone`]). This is exact for bending in a fixed
+//! table's ψ rows, cosine-weighted: [`PsiRows`]). This is exact for bending in a fixed
 //! plane (the plane's curvature κ gives κ_φ = κ·cos ψ*, hence σ = σ_ψ*(κ)), and exact in the
 //! stick state for any curvature path (every row starts with slope E·cos²α·R·cos ψ, so
 //! g'(0) = E·cos²α·R whatever ψ*), except for points on the neutral axis of that plane, where
@@ -140,26 +140,62 @@ impl LayerStressFamily {
 /// would be 0.4 % off between 10° rows) and is plain linear interpolation at grid angles.
 /// Where the denominator changes sign or vanishes (rows straddling the neutral axis without
 /// a 90° row) the plain weights are used.
-fn point_backbone(psi_grid: &[f64], case: &LayerStress, psi_star: f64) -> PointBackbone {
-    let b = TensionBracket::locate(psi_grid, psi_star);
-    let (ra, rb, w) = (b.lo, b.hi, b.w);
-    let cos_star = psi_star.to_radians().cos();
-    let denom = (1.0 - w) * psi_grid[ra].to_radians().cos() + w * psi_grid[rb].to_radians().cos();
-    let factor = if denom * cos_star > 0.0 && denom.abs() > 1e-9 {
-        (cos_star / denom).min(2.0)
-    } else {
-        1.0
-    };
-    let sign = if psi_star <= 90.0 { 1.0 } else { -1.0 };
-    let scale = cos_star.abs().max(MIN_COS_PSI);
-    // PointBackbone::new(x, g) of x = κ·scale and g = sign·factor·((1 − w)·σ_a + w·σ_b),
-    // without collecting them.
-    let x = case.curvature_per_m.iter().map(|k| k * scale);
-    let g = case.bending_stress_pa[ra]
-        .iter()
-        .zip(&case.bending_stress_pa[rb])
-        .map(|(a, b)| sign * factor * ((1.0 - w) * a + w * b));
-    PointBackbone::from_samples(case.curvature_per_m.last().map(|k| k * scale), x.zip(g))
+///
+/// This holds what depends on ψ* and the ψ grid alone (the same for every case: the rows
+/// ψ_a ≤ ψ* ≤ ψ_b and their weight, the cosine factor, the sign and the abscissa scale);
+/// [`PsiRows::backbone`] is the backbone of one case.
+struct PsiRows {
+    ra: usize,
+    rb: usize,
+    w: f64,
+    factor: f64,
+    sign: f64,
+    scale: f64,
+}
+
+impl PsiRows {
+    fn at(psi_grid: &[f64], psi_star: f64) -> Self {
+        let b = TensionBracket::locate(psi_grid, psi_star);
+        let (ra, rb, w) = (b.lo, b.hi, b.w);
+        let cos_star = psi_star.to_radians().cos();
+        let denom =
+            (1.0 - w) * psi_grid[ra].to_radians().cos() + w * psi_grid[rb].to_radians().cos();
+        let factor = if denom * cos_star > 0.0 && denom.abs() > 1e-9 {
+            (cos_star / denom).min(2.0)
+        } else {
+            1.0
+        };
+        let sign = if psi_star <= 90.0 { 1.0 } else { -1.0 };
+        let scale = cos_star.abs().max(MIN_COS_PSI);
+        PsiRows {
+            ra,
+            rb,
+            w,
+            factor,
+            sign,
+            scale,
+        }
+    }
+
+    /// The backbone of tabulated case `case` at these rows.
+    fn backbone(&self, case: &LayerStress) -> PointBackbone {
+        let PsiRows {
+            ra,
+            rb,
+            w,
+            factor,
+            sign,
+            scale,
+        } = *self;
+        // PointBackbone::new(x, g) of x = κ·scale and g = sign·factor·((1 − w)·σ_a + w·σ_b),
+        // without collecting them.
+        let x = case.curvature_per_m.iter().map(|k| k * scale);
+        let g = case.bending_stress_pa[ra]
+            .iter()
+            .zip(&case.bending_stress_pa[rb])
+            .map(|(a, b)| sign * factor * ((1.0 - w) * a + w * b));
+        PointBackbone::from_samples(case.curvature_per_m.last().map(|k| k * scale), x.zip(g))
+    }
 }
 
 /// An angle folded into [0, 180] by ψ ↔ −ψ symmetry (and 360° periodicity).
@@ -223,11 +259,9 @@ impl PointStressModel {
     /// in the plane at `plane_deg` from axis 1.
     pub fn new(family: &LayerStressFamily, phi_deg: f64, plane_deg: f64) -> Self {
         let psi_star = fold_deg(phi_deg - plane_deg);
-        let backbones = family
-            .cases
-            .iter()
-            .map(|c| point_backbone(&family.psi_deg, c, psi_star))
-            .collect();
+        // The backbone of each case, the ψ rows found once.
+        let rows = PsiRows::at(&family.psi_deg, psi_star);
+        let backbones = family.cases.iter().map(|c| rows.backbone(c)).collect();
         let local = family
             .cases
             .iter()
