@@ -27,41 +27,61 @@ pub struct PointBackbone {
     /// One entry per segment: [from, to, intercept, slope], g(u) = intercept + slope·u on
     /// from ≤ u < to. The first segment starts at −∞
     /// and the last ends at +∞ (its slope continues), so a search never leaves the table.
+    /// Consecutive segments of the table on one line, the same intercept and slope bit for
+    /// bit (a flat slipping stretch: slope 0, the same stress at every knot), are one
+    /// segment here: every value is the same, and a history crosses fewer knots.
     segments: Vec<[f64; 4]>,
+    /// The segments between every two samples (unmerged), for [`Self::approx_eq`].
+    samples: Vec<[f64; 4]>,
 }
 
 impl PointBackbone {
     /// From samples (x₀ = 0 < x₁ < …, at least two). Samples closer than 1e-15 of the last
     /// abscissa are merged (the first kept).
     pub fn new(x: &[f64], g: &[f64]) -> Self {
-        let scale = x
-            .last()
-            .copied()
-            .unwrap_or(1.0)
-            .abs()
-            .max(f64::MIN_POSITIVE);
-        let (mut xs, mut gs) = (Vec::with_capacity(x.len()), Vec::with_capacity(x.len()));
-        for (&xi, &gi) in x.iter().zip(g) {
-            if xs.last().is_none_or(|&l: &f64| xi - l > 1e-15 * scale) {
-                xs.push(xi);
-                gs.push(gi);
+        Self::from_samples(x.last().copied(), x.iter().copied().zip(g.iter().copied()))
+    }
+
+    /// [`Self::new`] from the samples (x, g) in order, `last_x` the last abscissa of the
+    /// table (None: an empty table).
+    pub(crate) fn from_samples(
+        last_x: Option<f64>,
+        samples_xg: impl ExactSizeIterator<Item = (f64, f64)>,
+    ) -> Self {
+        let scale = last_x.unwrap_or(1.0).abs().max(f64::MIN_POSITIVE);
+        // The segment between each two kept samples (a sample is kept when it lies more
+        // than 1e-15·scale past the last kept one); the first starts at −∞, the last ends
+        // at +∞.
+        let mut samples: Vec<[f64; 4]> = Vec::with_capacity(samples_xg.len());
+        let mut kept: Option<(f64, f64)> = None;
+        for (xi, gi) in samples_xg {
+            match kept {
+                Some((xl, gl)) => {
+                    if xi - xl > 1e-15 * scale {
+                        let slope = (gi - gl) / (xi - xl);
+                        samples.push([xl, xi, gl - slope * xl, slope]);
+                        kept = Some((xi, gi));
+                    }
+                }
+                None => kept = Some((xi, gi)),
             }
         }
-        if xs.len() < 2 {
-            // A degenerate (single-point) table: a flat zero backbone.
-            xs = vec![0.0, 1.0];
-            gs = vec![0.0, 0.0];
+        if samples.is_empty() {
+            // A degenerate (single-point) table: a flat zero backbone (the samples (0, 0)
+            // and (1, 0)).
+            samples.push([0.0, 1.0, 0.0, 0.0]);
         }
-        let n = xs.len() - 1;
-        let segments = (0..n)
-            .map(|i| {
-                let slope = (gs[i + 1] - gs[i]) / (xs[i + 1] - xs[i]);
-                let from = if i == 0 { f64::NEG_INFINITY } else { xs[i] };
-                let to = if i + 1 == n { f64::INFINITY } else { xs[i + 1] };
-                [from, to, gs[i] - slope * xs[i], slope]
-            })
-            .collect();
-        PointBackbone { segments }
+        let n = samples.len();
+        samples[0][0] = f64::NEG_INFINITY;
+        samples[n - 1][1] = f64::INFINITY;
+        let mut segments: Vec<[f64; 4]> = Vec::with_capacity(n);
+        for &s in &samples {
+            match segments.last_mut() {
+                Some(last) if same_line(last, &s) => last[1] = s[1],
+                _ => segments.push(s),
+            }
+        }
+        PointBackbone { segments, samples }
     }
 
     /// g(u) for u ≥ 0, starting the segment search at `*seg` (updated): O(1) when the argument
@@ -111,18 +131,18 @@ impl PointBackbone {
 
     /// The same curve to `rel` relative (of the largest |value| and abscissa at the knots).
     pub fn approx_eq(&self, other: &PointBackbone, rel: f64) -> bool {
-        if self.segments.len() != other.segments.len() {
+        if self.samples.len() != other.samples.len() {
             return false;
         }
         let knot = |s: &[f64; 4]| (s[0].max(0.0), s[2] + s[3] * s[0].max(0.0));
         let (mut xs, mut gs, mut ss) = (0.0f64, 0.0f64, 0.0f64);
-        for s in &self.segments {
+        for s in &self.samples {
             let (x, g) = knot(s);
             xs = xs.max(x.abs());
             gs = gs.max(g.abs());
             ss = ss.max(s[3].abs());
         }
-        self.segments.iter().zip(&other.segments).all(|(a, b)| {
+        self.samples.iter().zip(&other.samples).all(|(a, b)| {
             let ((xa, ga), (xb, gb)) = (knot(a), knot(b));
             (xa - xb).abs() <= rel * xs
                 && (ga - gb).abs() <= rel * gs
@@ -135,6 +155,11 @@ impl PointBackbone {
         let mut s = 0;
         self.odd(x, &mut s)
     }
+}
+
+/// Whether two segments [from, to, intercept, slope] lie on one line, bit for bit.
+fn same_line(a: &[f64; 4], b: &[f64; 4]) -> bool {
+    a[2].to_bits() == b[2].to_bits() && a[3].to_bits() == b[3].to_bits()
 }
 
 /// Consecutive steps `start..end` of a history whose tension lies in the same bracket
@@ -150,16 +175,16 @@ pub(crate) struct BracketRun {
 /// The runs of one bracket of the steps `ts`, in order, into `runs` (cleared first).
 pub(crate) fn bracket_runs(ts: &[TensionBracket], runs: &mut Vec<BracketRun>) {
     runs.clear();
-    for (i, b) in ts.iter().enumerate() {
-        match runs.last_mut() {
-            Some(r) if (r.lo, r.hi) == (b.lo, b.hi) => r.end = i + 1,
-            _ => runs.push(BracketRun {
-                start: i,
-                end: i + 1,
-                lo: b.lo,
-                hi: b.hi,
-            }),
-        }
+    let mut start = 0;
+    while let Some(first) = ts.get(start) {
+        let (lo, hi) = (first.lo, first.hi);
+        let len = ts[start..]
+            .iter()
+            .position(|b| (b.lo, b.hi) != (lo, hi))
+            .unwrap_or(ts.len() - start);
+        let end = start + len;
+        runs.push(BracketRun { start, end, lo, hi });
+        start = end;
     }
 }
 
@@ -198,6 +223,9 @@ impl HeldSegment {
         (backbone.held(index), v)
     }
 }
+
+/// Reversals a new [`MasingPath`] has room for before its stack grows.
+const STACK_ROOM: usize = 16;
 
 /// The turning-point memory of one point and its stress on each tabulated backbone.
 #[derive(Debug, Clone, PartialEq)]
@@ -266,7 +294,9 @@ impl MasingPath {
     pub fn new(cases: usize) -> Self {
         MasingPath {
             cases,
-            stack: Vec::new(),
+            // Room for a few reversals (a path seldom holds more), so that the first
+            // reversals of a history do not grow the stack one by one.
+            stack: Vec::with_capacity(STACK_ROOM * (1 + cases)),
             depth: 0,
             previous_x: 0.0,
             direction: 0.0,

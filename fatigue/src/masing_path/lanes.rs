@@ -373,7 +373,7 @@ fn segment_step<const MIXED: bool>(
 
 #[cfg(test)]
 mod tests {
-    use super::super::bracket_runs;
+    use super::super::{bracket_runs, BracketRun};
     use super::*;
 
     /// A small LCG in [0, 1).
@@ -510,5 +510,82 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// A backbone whose table has flat (slipping) stretches and a stretch on one line with
+    /// the same slope and intercept: its merged segments give every value of the unmerged
+    /// table bit for bit (at the knots, between them, on both sides of each, past the last,
+    /// and at ∞ and NaN), searched from every segment; and the flat stretches are merged.
+    #[test]
+    fn merged_segments_give_the_table_s_values() {
+        let x = [0.0, 1.0e-3, 2.0e-3, 3.0e-3, 4.0e-3, 5.0e-3, 6.0e-3, 7.0e-3];
+        let g = [0.0, 10.0e6, 20.0e6, 25.0e6, 25.0e6, 25.0e6, 25.0e6, 27.0e6];
+        let b = PointBackbone::new(&x, &g);
+        assert_eq!(b.samples.len(), 7);
+        assert!(b.segments.len() <= 5, "{} segments", b.segments.len());
+        let on_table = |u: f64| -> f64 {
+            let s = b
+                .samples
+                .iter()
+                .find(|s| u >= s[0] && u < s[1])
+                .unwrap_or(&b.samples[b.samples.len() - 1]);
+            s[2] + s[3] * u
+        };
+        let mut us: Vec<f64> = x
+            .iter()
+            .flat_map(|&k| [k, k.next_up(), k.next_down().max(0.0), k + 3.7e-4])
+            .collect();
+        us.extend([0.02, 1.0, f64::INFINITY, f64::NAN]);
+        for &u in &us {
+            for start in 0..b.segments.len() {
+                let mut seg = start;
+                let v = b.eval_from(u, &mut seg);
+                assert_eq!(v.to_bits(), on_table(u).to_bits(), "u = {u}, from {start}");
+            }
+        }
+    }
+
+    /// `bracket_runs` is the grouping of the steps into maximal runs of one bracket (the
+    /// old step-by-step rule: a step extends the last run when its (lo, hi) is the run's):
+    /// runs of every length from 1, first and last steps alone, an empty history.
+    #[test]
+    fn bracket_runs_are_the_maximal_runs_of_one_bracket() {
+        let tensions = [0.0, 1.0, 2.0, 3.0];
+        let mut rng = Rng(11);
+        let ts: Vec<TensionBracket> = (0..3000)
+            .map(|i| {
+                let level = if i % 97 < 3 { -1.0 } else { 3.4 * rng.next() };
+                TensionBracket::locate(&tensions, if i % 5 == 0 { level } else { 1.5 })
+            })
+            .collect();
+        for len in [0, 1, 2, 17, 3000] {
+            let ts = &ts[..len];
+            let mut want: Vec<BracketRun> = Vec::new();
+            for (i, b) in ts.iter().enumerate() {
+                match want.last_mut() {
+                    Some(r) if (r.lo, r.hi) == (b.lo, b.hi) => r.end = i + 1,
+                    _ => want.push(BracketRun {
+                        start: i,
+                        end: i + 1,
+                        lo: b.lo,
+                        hi: b.hi,
+                    }),
+                }
+            }
+            let mut got = vec![want.first().copied().unwrap_or(BracketRun {
+                start: 9,
+                end: 9,
+                lo: 9,
+                hi: 9,
+            })];
+            bracket_runs(ts, &mut got);
+            assert_eq!(got, want, "{len} steps");
+        }
+        assert!(
+            ts.windows(2)
+                .filter(|w| (w[0].lo, w[0].hi) != (w[1].lo, w[1].hi))
+                .count()
+                > 500
+        );
     }
 }
