@@ -142,6 +142,30 @@ impl LaneState {
         }
     }
 
+    /// The parts of every lane's state that depend on the bracket (the start stresses and
+    /// held segments of `run.lo` and `run.hi`), at the start of `run`, when the rest is
+    /// already its path's: after the previous run (with [`Self::store_segments`]), since
+    /// the branch, direction and closing point change only at memory events, where
+    /// [`lane_events`] reloads the lane whole. Idle lanes keep their state.
+    fn load_bracket(&mut self, lanes: &[Option<Lane<'_>>; LANES], run: &BracketRun) {
+        for (l, lane) in lanes.iter().enumerate() {
+            let Some(Lane { path: p, backbones }) = lane else {
+                continue;
+            };
+            self.start_lo[l] = p.branch_stress[run.lo];
+            self.start_hi[l] = p.branch_stress[run.hi];
+            self.lo.set(l, backbones[run.lo].held(p.segment[run.lo]));
+            self.hi.set(l, backbones[run.hi].held(p.segment[run.hi]));
+        }
+    }
+
+    /// Lane `l`'s held segments back into its path (hi first, as [`Self::store_lane`]).
+    #[inline(always)]
+    fn store_segments(&self, l: usize, path: &mut MasingPath, run: &BracketRun) {
+        path.segment[run.hi] = self.hi.index[l];
+        path.segment[run.lo] = self.lo.index[l];
+    }
+
     /// Lane `l` from its path (or idle: [`Self::set_idle`]).
     #[inline(always)]
     fn load_lane(&mut self, l: usize, lane: Option<&Lane<'_>>, run: &BracketRun) {
@@ -197,12 +221,18 @@ pub(crate) fn advance_lanes(
 ) {
     let n = values.len().min(ts.len());
     let mut st = LaneState::new();
+    let mut loaded = false;
     for run in runs {
         let end = run.end.min(n);
         if run.start >= end {
             continue;
         }
-        st.load(lanes, run);
+        if loaded {
+            st.load_bracket(lanes, run);
+        } else {
+            st.load(lanes, run);
+            loaded = true;
+        }
         let (values, ts) = (&mut values[run.start..end], &ts[run.start..end]);
         if run.lo == run.hi {
             along_run::<false>(&mut st, lanes, run, values, ts);
@@ -211,7 +241,15 @@ pub(crate) fn advance_lanes(
         }
         for (l, lane) in lanes.iter_mut().enumerate() {
             if let Some(lane) = lane {
-                st.store_lane(l, lane.path, run);
+                st.store_segments(l, lane.path, run);
+            }
+        }
+    }
+    // The last step's driving curvature (the rest of the state is in the paths already).
+    if loaded {
+        for (l, lane) in lanes.iter_mut().enumerate() {
+            if let Some(lane) = lane {
+                lane.path.previous_x = st.previous[l];
             }
         }
     }
