@@ -83,6 +83,10 @@ struct LaneState {
     previous: [f64; LANES],
     lo: HeldLanes,
     hi: HeldLanes,
+    /// Where both held segments hold u (a mixed run's test "u left a held segment" as one
+    /// interval): max of their starts, min of their ends ([`Self::bound_both`]).
+    both_from: [f64; LANES],
+    both_to: [f64; LANES],
 }
 
 /// The idle lane's segment: all of u, zero stress; never left by a number.
@@ -115,6 +119,8 @@ impl LaneState {
             previous: [0.0; LANES],
             lo: held,
             hi: held,
+            both_from: [0.0; LANES],
+            both_to: [0.0; LANES],
         };
         (0..LANES).for_each(|l| st.set_idle(l));
         st
@@ -133,6 +139,20 @@ impl LaneState {
         self.previous[l] = 0.0;
         self.lo.set(l, IDLE_SEGMENT);
         self.hi.set(l, IDLE_SEGMENT);
+        self.bound_both(l);
+    }
+
+    /// Lane `l`'s `both_from`, `both_to` from its held segments: u ≥ max(from_lo, from_hi)
+    /// and u < min(to_lo, to_hi) exactly when u lies in both (no bound is a NaN; a NaN u
+    /// in neither).
+    #[inline(always)]
+    fn bound_both(&mut self, l: usize) {
+        let (from, to) = (
+            (self.lo.from[l], self.hi.from[l]),
+            (self.lo.to[l], self.hi.to[l]),
+        );
+        self.both_from[l] = if from.0 > from.1 { from.0 } else { from.1 };
+        self.both_to[l] = if to.0 < to.1 { to.0 } else { to.1 };
     }
 
     /// The state of every lane at the start of `run`.
@@ -156,6 +176,7 @@ impl LaneState {
             self.start_hi[l] = p.branch_stress[run.hi];
             self.lo.set(l, backbones[run.lo].held(p.segment[run.lo]));
             self.hi.set(l, backbones[run.hi].held(p.segment[run.hi]));
+            self.bound_both(l);
         }
     }
 
@@ -185,6 +206,7 @@ impl LaneState {
         self.previous[l] = p.previous_x;
         self.lo.set(l, backbones[run.lo].held(p.segment[run.lo]));
         self.hi.set(l, backbones[run.hi].held(p.segment[run.hi]));
+        self.bound_both(l);
     }
 
     /// Lane `l`'s moving parts back into its path (as [`MasingPath::along_branch`] leaves
@@ -278,7 +300,12 @@ fn along_run<const MIXED: bool>(
             let d = x[l] - st.previous[l];
             let dir = st.direction[l];
             let reversal = mask(d * dir < 0.0);
-            let closing = mask(d != 0.0) & mask(dir * (x[l] - st.closes_at[l]) >= 0.0);
+            // advance's closing test without its `d != 0`: a step that does not move
+            // (x equal to the last) repeats the last step's test, which left the path with
+            // dir·(x − closes_at) < 0 or NaN, so it is false again; only before the first
+            // move (dir = 0, closes_at = 0) is it true, and lane_events then takes advance,
+            // which leaves the path as it is.
+            let closing = mask(dir * (x[l] - st.closes_at[l]) >= 0.0);
             let u = (x[l] - st.branch_x[l]) * st.inverse_scale[l];
             let magnitude = u.abs();
             // odd(v) = if u < 0 { −v } else { v }, as u's sign bit moved onto v: the same for
@@ -286,18 +313,22 @@ fn along_run<const MIXED: bool>(
             // segment).
             let sign = u.to_bits() & SIGN;
             let odd = |v: f64| f64::from_bits(v.to_bits() ^ sign);
-            let in_lo =
-                mask(magnitude >= st.lo.from[l]) & mask(magnitude < st.lo.to[l]) & mask(u != 0.0);
             let s_lo =
                 st.start_lo[l] + st.scale[l] * odd(st.lo.intercept[l] + st.lo.slope[l] * magnitude);
             if MIXED {
-                let in_hi = mask(magnitude >= st.hi.from[l]) & mask(magnitude < st.hi.to[l]);
+                // In both held segments, with u ≠ 0.
+                let in_both = mask(magnitude >= st.both_from[l])
+                    & mask(magnitude < st.both_to[l])
+                    & mask(u != 0.0);
                 let s_hi = st.start_hi[l]
                     + st.scale[l] * odd(st.hi.intercept[l] + st.hi.slope[l] * magnitude);
                 // t.mix(s_lo, s_hi).
                 s[l] = v * s_lo + w * s_hi;
-                event[l] = reversal | closing | !(in_lo & in_hi);
+                event[l] = reversal | closing | !in_both;
             } else {
+                let in_lo = mask(magnitude >= st.lo.from[l])
+                    & mask(magnitude < st.lo.to[l])
+                    & mask(u != 0.0);
                 s[l] = s_lo;
                 event[l] = reversal | closing | !in_lo;
             }
@@ -403,6 +434,7 @@ fn segment_step<const MIXED: bool>(
     if MIXED {
         let g_hi = &backbones[run.hi];
         let s_hi = st.start_hi[l] + st.scale[l] * odd(st.hi.value(l, g_hi, magnitude));
+        st.bound_both(l);
         t.mix(s_lo, s_hi)
     } else {
         s_lo
