@@ -83,8 +83,10 @@ struct LaneState {
     previous: [f64; LANES],
     lo: HeldLanes,
     hi: HeldLanes,
-    /// Where both held segments hold u (a mixed run's test "u left a held segment" as one
-    /// interval): max of their starts, min of their ends ([`Self::bound_both`]).
+    /// Where the held segments hold |u| with u ≠ 0 (along_run's test "u left a held
+    /// segment, or is ±0" as one interval, for both segments of a mixed run): the largest
+    /// of their starts and the least positive number, the least of their ends
+    /// ([`Self::bound_both`]).
     both_from: [f64; LANES],
     both_to: [f64; LANES],
 }
@@ -139,20 +141,24 @@ impl LaneState {
         self.previous[l] = 0.0;
         self.lo.set(l, IDLE_SEGMENT);
         self.hi.set(l, IDLE_SEGMENT);
-        self.bound_both(l);
+        self.bound_both::<true>(l);
     }
 
-    /// Lane `l`'s `both_from`, `both_to` from its held segments: u ≥ max(from_lo, from_hi)
-    /// and u < min(to_lo, to_hi) exactly when u lies in both (no bound is a NaN; a NaN u
-    /// in neither).
+    /// Lane `l`'s `both_from`, `both_to` from its held segments (`MIXED`: both, else `lo`
+    /// alone; on loading, `hi` is `lo` when the run has one case): |u| ≥ max(from_lo,
+    /// from_hi, 5e-324) and |u| < min(to_lo, to_hi) exactly when |u| lies in both and
+    /// u ≠ 0 (|u| > 0 is |u| ≥ the least subnormal; no bound is a NaN; a NaN u is in none).
     #[inline(always)]
-    fn bound_both(&mut self, l: usize) {
-        let (from, to) = (
-            (self.lo.from[l], self.hi.from[l]),
-            (self.lo.to[l], self.hi.to[l]),
-        );
-        self.both_from[l] = if from.0 > from.1 { from.0 } else { from.1 };
-        self.both_to[l] = if to.0 < to.1 { to.0 } else { to.1 };
+    fn bound_both<const MIXED: bool>(&mut self, l: usize) {
+        let (mut from, mut to) = (self.lo.from[l], self.lo.to[l]);
+        if MIXED {
+            let (f, t) = (self.hi.from[l], self.hi.to[l]);
+            from = if from > f { from } else { f };
+            to = if to < t { to } else { t };
+        }
+        let least = f64::from_bits(1);
+        self.both_from[l] = if from > least { from } else { least };
+        self.both_to[l] = to;
     }
 
     /// The state of every lane at the start of `run`.
@@ -176,7 +182,7 @@ impl LaneState {
             self.start_hi[l] = p.branch_stress[run.hi];
             self.lo.set(l, backbones[run.lo].held(p.segment[run.lo]));
             self.hi.set(l, backbones[run.hi].held(p.segment[run.hi]));
-            self.bound_both(l);
+            self.bound_both::<true>(l);
         }
     }
 
@@ -206,7 +212,7 @@ impl LaneState {
         self.previous[l] = p.previous_x;
         self.lo.set(l, backbones[run.lo].held(p.segment[run.lo]));
         self.hi.set(l, backbones[run.hi].held(p.segment[run.hi]));
-        self.bound_both(l);
+        self.bound_both::<true>(l);
     }
 
     /// Lane `l`'s moving parts back into its path (as [`MasingPath::along_branch`] leaves
@@ -313,24 +319,19 @@ fn along_run<const MIXED: bool>(
             // segment).
             let sign = u.to_bits() & SIGN;
             let odd = |v: f64| f64::from_bits(v.to_bits() ^ sign);
+            // In the held segment(s), with u ≠ 0.
+            let in_held = mask(magnitude >= st.both_from[l]) & mask(magnitude < st.both_to[l]);
             let s_lo =
                 st.start_lo[l] + st.scale[l] * odd(st.lo.intercept[l] + st.lo.slope[l] * magnitude);
             if MIXED {
-                // In both held segments, with u ≠ 0.
-                let in_both = mask(magnitude >= st.both_from[l])
-                    & mask(magnitude < st.both_to[l])
-                    & mask(u != 0.0);
                 let s_hi = st.start_hi[l]
                     + st.scale[l] * odd(st.hi.intercept[l] + st.hi.slope[l] * magnitude);
                 // t.mix(s_lo, s_hi).
                 s[l] = v * s_lo + w * s_hi;
-                event[l] = reversal | closing | !in_both;
+                event[l] = reversal | closing | !in_held;
             } else {
-                let in_lo = mask(magnitude >= st.lo.from[l])
-                    & mask(magnitude < st.lo.to[l])
-                    & mask(u != 0.0);
                 s[l] = s_lo;
-                event[l] = reversal | closing | !in_lo;
+                event[l] = reversal | closing | !in_held;
             }
             memory[l] = reversal | closing;
         }
@@ -434,9 +435,10 @@ fn segment_step<const MIXED: bool>(
     if MIXED {
         let g_hi = &backbones[run.hi];
         let s_hi = st.start_hi[l] + st.scale[l] * odd(st.hi.value(l, g_hi, magnitude));
-        st.bound_both(l);
+        st.bound_both::<true>(l);
         t.mix(s_lo, s_hi)
     } else {
+        st.bound_both::<false>(l);
         s_lo
     }
 }
