@@ -294,6 +294,8 @@ fn along_run<const MIXED: bool>(
     values: &mut [[f64; LANES]],
     ts: &[TensionBracket],
 ) {
+    // The last step's driving curvatures, in `st` only while the scalar code runs.
+    let mut previous = st.previous;
     for (value, t) in values.iter_mut().zip(ts) {
         let x = *value;
         let (w, v) = (t.w, 1.0 - t.w);
@@ -303,7 +305,7 @@ fn along_run<const MIXED: bool>(
         for l in 0..LANES {
             // The tests as all-ones/zero masks (element-wise bit operations, no branches).
             // A memory event: memory_event's tests, the first move through `closes_at` = 0.
-            let d = x[l] - st.previous[l];
+            let d = x[l] - previous[l];
             let dir = st.direction[l];
             let reversal = mask(d * dir < 0.0);
             // advance's closing test without its `d != 0`: a step that does not move
@@ -337,6 +339,7 @@ fn along_run<const MIXED: bool>(
         }
         *value = s;
         if (event[0] | event[1] | event[2] | event[3]) != 0 {
+            st.previous = previous;
             let bits = |m: [u64; LANES]| {
                 m.iter()
                     .enumerate()
@@ -349,8 +352,9 @@ fn along_run<const MIXED: bool>(
                 }
             }
         }
-        st.previous = x;
+        previous = x;
     }
+    st.previous = previous;
 }
 
 /// All ones if `c`, else zero.
