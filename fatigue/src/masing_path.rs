@@ -407,6 +407,14 @@ impl MasingPath {
     /// bracket `t` (`backbones[t.lo]`, `backbones[t.hi]`).
     #[inline(always)]
     pub fn advance(&mut self, backbones: &[PointBackbone], x: f64, t: &TensionBracket) -> f64 {
+        self.advance_memory(backbones, x);
+        self.bracket_stress(backbones, t, x)
+    }
+
+    /// [`Self::advance`]'s move of the memory to `x` (a reversal, the first move, loop
+    /// closings), without the stress.
+    #[inline(always)]
+    pub(crate) fn advance_memory(&mut self, backbones: &[PointBackbone], x: f64) {
         let d = x - self.previous_x;
         if d * self.direction < 0.0 {
             self.push_reversal(backbones, self.previous_x);
@@ -419,7 +427,6 @@ impl MasingPath {
             self.apply_memory_rule(x);
         }
         self.previous_x = x;
-        self.bracket_stress(backbones, t, x)
     }
 
     /// [`Self::advance`] over the driving curvatures `xs` at the brackets `ts`, the friction

@@ -386,12 +386,13 @@ fn lane_events<const MIXED: bool>(
         // along_run's memory test is `memory_event`'s but before the first move, where it
         // misses a non-finite x.
         if (memory >> l) & 1 != 0 || (st.direction[l] == 0.0 && st.memory_event(l, x)) {
+            // advance: the memory moved, the lane reloaded, then advance's stress from the
+            // reloaded segments (the path's), as along a branch.
             st.store_lane(l, lane.path, run);
-            s[l] = lane.path.advance(lane.backbones, x, t);
+            lane.path.advance_memory(lane.backbones, x);
             st.load_lane(l, Some(lane), run);
-        } else {
-            s[l] = segment_step::<MIXED>(st, l, lane.backbones, run, (x, t));
         }
+        s[l] = segment_step::<MIXED>(st, l, lane.backbones, run, (x, t));
     }
 }
 
