@@ -19,9 +19,6 @@ use riser_shared::hysteresis::TensionBracket;
 /// Paths per lock-step group.
 pub(crate) const LANES: usize = 4;
 
-/// The sign bit of an f64.
-const SIGN: u64 = 1 << 63;
-
 /// One lane of a group: a point's Masing path and the backbones it is evaluated on.
 pub(crate) struct Lane<'a> {
     pub path: &'a mut MasingPath,
@@ -318,8 +315,8 @@ fn along_run<const MIXED: bool>(
             let magnitude = u.abs();
             // odd(v) = if u < 0 { −v } else { v }, as u's sign bit moved onto v: the same for
             // every u but ±0, which is an event (as is a NaN or infinite u: it lies in no
-            // segment).
-            let sign = u.to_bits() & SIGN;
+            // segment). u's sign bit alone: u with |u|'s bits cleared (no constant).
+            let sign = u.to_bits() ^ magnitude.to_bits();
             let odd = |v: f64| f64::from_bits(v.to_bits() ^ sign);
             // In the held segment(s), with u ≠ 0.
             let in_held = mask(magnitude >= st.both_from[l]) & mask(magnitude < st.both_to[l]);
