@@ -256,14 +256,11 @@ fn mirror_pairs_share_a_path_and_match_separate_runs() {
 fn tension_brackets_are_locate_of_every_step() {
     let t = table(&[layer()], &[0.0, 0.3e6, 0.5e6, 1.0e6], 19);
     let family = LayerStressFamily::from_table(&t, "tensile", 0.0, 0.0).unwrap();
-    let mut seed: u64 = 9;
+    let mut lcg = crate::synthetic::Lcg(9);
     let mut x = 0.4e6f64;
     let mut history: Vec<f32> = (0..20_000)
         .map(|_| {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            x += ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.05e6;
+            x += (lcg.uniform() - 0.5) * 0.05e6;
             x = x.clamp(-0.2e6, 1.2e6);
             x as f32
         })

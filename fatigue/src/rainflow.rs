@@ -406,15 +406,8 @@ mod tests {
     fn time_reversal_gives_the_same_cycles() {
         // A pseudo-random history (fixed LCG) and its time reversal: rainflow counting is
         // invariant under reversal (the closed loops are the same hysteresis loops).
-        let mut s: u64 = 12345;
-        let h: Vec<f64> = (0..2000)
-            .map(|_| {
-                s = s
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 100.0
-            })
-            .collect();
+        let mut lcg = crate::synthetic::Lcg(12345);
+        let h: Vec<f64> = (0..2000).map(|_| (lcg.uniform() - 0.5) * 100.0).collect();
         let rev: Vec<f64> = h.iter().rev().copied().collect();
         let a = by_range(&count_cycles(&h));
         let b = by_range(&count_cycles(&rev));
@@ -431,13 +424,8 @@ mod tests {
     /// grid) and one NaN, fed in slices of uneven lengths.
     #[test]
     fn push_slice_counts_the_cycles_of_push_one_by_one() {
-        let mut seed: u64 = 3;
-        let mut rnd = || {
-            seed = seed
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut lcg = crate::synthetic::Lcg(3);
+        let mut rnd = || lcg.uniform();
         let mut history: Vec<f64> = (0..20_000)
             .map(|i| {
                 let t = i as f64 * 0.05;

@@ -368,13 +368,10 @@ mod tests {
     /// 1e-3 to 1e4 MPa and a few exact values.
     #[test]
     fn integer_power_is_powi_bit_for_bit() {
-        let mut seed: u64 = 5;
+        let mut lcg = crate::synthetic::Lcg(5);
         for m in 1..=16 {
             for i in 0..2000 {
-                seed = seed
-                    .wrapping_mul(6364136223846793005)
-                    .wrapping_add(1442695040888963407);
-                let x = 10f64.powf(7.0 * (seed >> 11) as f64 / (1u64 << 53) as f64 - 3.0);
+                let x = 10f64.powf(7.0 * lcg.uniform() - 3.0);
                 let x = if i < 3 { [0.0, 1.0, 2.0][i] } else { x };
                 let want = x.powi(std::hint::black_box(m));
                 assert_eq!(integer_power(x, m).to_bits(), want.to_bits(), "{x}^{m}");

@@ -179,18 +179,29 @@ pub fn two_layer_table() -> WireStressTable {
     )
 }
 
+/// A fixed 64-bit linear congruential generator (Knuth's MMIX constants) for reproducible
+/// synthetic histories in the benchmark and the tests: the state is the seed.
+#[derive(Debug, Clone, Copy)]
+pub struct Lcg(pub u64);
+
+impl Lcg {
+    /// The next state's top 53 bits as a uniform number in [0, 1).
+    pub fn uniform(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
 /// A record of `steps` steps (dt = 0.1 s) at `nodes` nodes 1 m apart, like the tension and
 /// curvature of an irregular sea: 30 cosines (periods 6–16 s) with phases fixed
 /// by a small LCG, amplitude varying along the line, tension 0.3–0.7 MN, curvature mostly in
 /// plane 1 with an out-of-plane part.
 pub fn irregular_record(steps: usize, nodes: usize) -> crate::record::FatigueRecord {
-    let mut seed: u64 = 42;
-    let mut rnd = || {
-        seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (seed >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut lcg = Lcg(42);
+    let mut rnd = || lcg.uniform();
     let comps: Vec<(f64, f64, f64)> = (0..30)
         .map(|_| {
             (

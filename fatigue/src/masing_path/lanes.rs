@@ -175,12 +175,25 @@ impl LaneState {
             let Some(Lane { path: p, backbones }) = lane else {
                 continue;
             };
-            self.start_lo[l] = p.branch_stress[run.lo];
-            self.start_hi[l] = p.branch_stress[run.hi];
-            self.lo.set(l, backbones[run.lo].held(p.segment[run.lo]));
-            self.hi.set(l, backbones[run.hi].held(p.segment[run.hi]));
-            self.bound_both::<true>(l);
+            self.load_bracket_lane(l, p, backbones, run);
         }
+    }
+
+    /// Lane `l`'s bracket parts (start stresses, held segments and their interval) from its
+    /// path `p` on `backbones`.
+    #[inline(always)]
+    fn load_bracket_lane(
+        &mut self,
+        l: usize,
+        p: &MasingPath,
+        backbones: &[PointBackbone],
+        run: &BracketRun,
+    ) {
+        self.start_lo[l] = p.branch_stress[run.lo];
+        self.start_hi[l] = p.branch_stress[run.hi];
+        self.lo.set(l, backbones[run.lo].held(p.segment[run.lo]));
+        self.hi.set(l, backbones[run.hi].held(p.segment[run.hi]));
+        self.bound_both::<true>(l);
     }
 
     /// Lane `l`'s held segments back into its path (hi first, as [`Self::store_lane`]).
@@ -204,20 +217,15 @@ impl LaneState {
         self.branch_x[l] = p.branch_x;
         self.inverse_scale[l] = p.inverse_scale;
         self.scale[l] = p.branch_scale;
-        self.start_lo[l] = p.branch_stress[run.lo];
-        self.start_hi[l] = p.branch_stress[run.hi];
         self.previous[l] = p.previous_x;
-        self.lo.set(l, backbones[run.lo].held(p.segment[run.lo]));
-        self.hi.set(l, backbones[run.hi].held(p.segment[run.hi]));
-        self.bound_both::<true>(l);
+        self.load_bracket_lane(l, p, backbones, run);
     }
 
     /// Lane `l`'s moving parts back into its path (as [`MasingPath::along_branch`] leaves
     /// them: hi first, so that when `run.hi == run.lo` the evaluated `lo` is the one kept).
     #[inline(always)]
     fn store_lane(&self, l: usize, path: &mut MasingPath, run: &BracketRun) {
-        path.segment[run.hi] = self.hi.index[l];
-        path.segment[run.lo] = self.lo.index[l];
+        self.store_segments(l, path, run);
         path.previous_x = self.previous[l];
     }
 

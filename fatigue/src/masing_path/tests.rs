@@ -103,13 +103,8 @@ fn advance_slice_is_advance_step_by_step() {
         PointBackbone::new(&k, &[0.0, 120.0e6, 200.0e6, 260.0e6]),
     ];
     let tensions = [0.0, 1.0, 2.0];
-    let mut s: u64 = 11;
-    let mut rnd = || {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut lcg = crate::synthetic::Lcg(11);
+    let mut rnd = || lcg.uniform();
     let (mut xs, mut ts) = (Vec::new(), Vec::new());
     let mut x = 0.0;
     for i in 0..20_000 {
@@ -156,13 +151,10 @@ fn tension_mix_is_the_path_on_the_mixed_backbone() {
         hi: 1,
         w: 0.3,
     };
-    let mut s: u64 = 7;
+    let mut lcg = crate::synthetic::Lcg(7);
     let mut x = 0.0;
     for _ in 0..5000 {
-        s = s
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        x += ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 0.01;
+        x += (lcg.uniform() - 0.5) * 0.01;
         let a = p2.advance(&two, x, &t);
         let b = p1.advance(&mixed, x, &single());
         assert!((a - b).abs() <= 1e-6, "{a} vs {b}");

@@ -3,17 +3,7 @@
 use super::super::{bracket_runs, BracketRun};
 use super::*;
 
-/// A small LCG in [0, 1).
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+use crate::synthetic::Lcg as Rng;
 
 /// Three softening backbones (the cases of a tension family) of point `k`, each with
 /// many knots so that histories change segments often; different per point, so that a
@@ -43,7 +33,7 @@ fn history(k: usize, steps: usize, rng: &mut Rng) -> Vec<f64> {
     (0..steps)
         .map(|i| {
             if i >= 3 + k && i % (5 + k % 3) != 0 {
-                x += (rng.next() - 0.5) * 0.004 + 0.002 * (i as f64 * 0.013).sin() - 0.02 * x;
+                x += (rng.uniform() - 0.5) * 0.004 + 0.002 * (i as f64 * 0.013).sin() - 0.02 * x;
             }
             match (k, i) {
                 (2, 1234) => f64::NAN,
@@ -67,7 +57,7 @@ fn lock_step_lanes_are_advance_step_by_step() {
     let ts: Vec<TensionBracket> = (0..steps)
         .map(|i| {
             // Runs of a few steps to a few dozen, some clamped (lo == hi), some mixed.
-            let level = ((i / 7) as f64 * 0.37).sin() * 1.3 + 1.0 + 0.2 * rng.next();
+            let level = ((i / 7) as f64 * 0.37).sin() * 1.3 + 1.0 + 0.2 * rng.uniform();
             TensionBracket::locate(&tensions, level)
         })
         .collect();
@@ -245,7 +235,11 @@ fn bracket_runs_are_the_maximal_runs_of_one_bracket() {
     let mut rng = Rng(11);
     let ts: Vec<TensionBracket> = (0..3000)
         .map(|i| {
-            let level = if i % 97 < 3 { -1.0 } else { 3.4 * rng.next() };
+            let level = if i % 97 < 3 {
+                -1.0
+            } else {
+                3.4 * rng.uniform()
+            };
             TensionBracket::locate(&tensions, if i % 5 == 0 { level } else { 1.5 })
         })
         .collect();
