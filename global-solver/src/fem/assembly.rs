@@ -167,20 +167,7 @@ pub(crate) fn assemble_with_local_forces(
     out: &mut Assembly,
 ) {
     debug_assert!(local_forces.is_empty() || local_forces.len() == line.elements.len());
-    let terms = (loads, ExtraForces(local_forces));
-    assemble_with(want, line, config, state, point_load_factors, terms, out);
-}
-
-/// The body of [`assemble_with_local_forces`] (and so of [`assemble_for`]).
-fn assemble_with(
-    want: Want,
-    line: &LineModel,
-    config: &Configuration,
-    state: &mut LineState,
-    point_load_factors: &[f64],
-    loads: ElementTerms,
-    out: &mut Assembly,
-) {
+    let loads = (loads, ExtraForces(local_forces));
     out.evaluated = want;
     out.residual.iter_mut().for_each(|x| *x = 0.0);
     let n = out.residual.len();

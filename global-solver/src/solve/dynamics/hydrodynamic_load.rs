@@ -302,12 +302,7 @@ impl DynamicLoad for HydrodynamicLoad {
                     }
                 }
             }
-            let want = if out.wants_tangent() {
-                Want::Tangent
-            } else {
-                Want::Residual
-            };
-            self.element_load_into(e, ctx.time_s, ctx.config, ctx.velocity, want, &mut h);
+            self.element_load_into(e, ctx.time_s, ctx.config, ctx.velocity, out.want(), &mut h);
             if h.wet_length_m == 0.0 {
                 continue;
             }

@@ -465,12 +465,17 @@ fn solve_with<S: NewtonSystem>(
 /// evaluates its final iterate in full; a residual-only iterate that does not converge is
 /// completed with its tangent, [`solve`].)
 fn trial_want(delta: &[f64], settings: &NewtonSettings) -> Want {
-    let (du, dw) = correction_maxima(delta, 1.0);
-    if du <= settings.displacement_tolerance_m && dw <= settings.rotation_tolerance_rad {
+    if corrections_within_tolerance(correction_maxima(delta, 1.0), settings) {
         Want::Residual
     } else {
         Want::Tangent
     }
+}
+
+/// The largest displacement and rotation corrections `(du, dw)` (m, rad) within their
+/// tolerances.
+fn corrections_within_tolerance((du, dw): (f64, f64), settings: &NewtonSettings) -> bool {
+    du <= settings.displacement_tolerance_m && dw <= settings.rotation_tolerance_rad
 }
 
 /// Diagnostics (`-vv`): whether a residual-only evaluation ended the iterations or its
@@ -588,11 +593,13 @@ impl Iterate {
     /// Corrections and out-of-balance within their tolerances: the first criterion of
     /// [`termination`].
     fn within_tolerance(&self, settings: &NewtonSettings) -> bool {
-        let ((fr, mr), (tf, tm), (du, dw)) = (self.residual, self.tolerance, self.correction);
-        du <= settings.displacement_tolerance_m
-            && dw <= settings.rotation_tolerance_rad
-            && fr <= tf
-            && mr <= tm
+        corrections_within_tolerance(self.correction, settings) && self.residual_within_tolerance()
+    }
+
+    /// The largest out-of-balance force and moment within their tolerances.
+    fn residual_within_tolerance(&self) -> bool {
+        let ((fr, mr), (tf, tm)) = (self.residual, self.tolerance);
+        fr <= tf && mr <= tm
     }
 
     /// Diagnostics: one debug line per iteration (`-vv`).
@@ -627,14 +634,12 @@ fn termination(
     floor: &mut Vec<f64>,
     stall: &mut StallWatch,
 ) -> Result<Option<Termination>, NewtonFailure> {
-    let ((fr, mr), (tf, tm), (du, dw)) = (it.residual, it.tolerance, it.correction);
-    let small_step =
-        du <= settings.displacement_tolerance_m && dw <= settings.rotation_tolerance_rad;
-    if !small_step {
+    let ((fr, _), (tf, tm)) = (it.residual, it.tolerance);
+    if !corrections_within_tolerance(it.correction, settings) {
         stall.reset();
         return Ok(None);
     }
-    let termination = if fr <= tf && mr <= tm {
+    let termination = if it.residual_within_tolerance() {
         Some(Termination::Tolerance)
     } else {
         residual_floor(

@@ -133,7 +133,7 @@ pub struct LoadContext<'x> {
 
 /// Where a time-varying load adds its force and derivatives (residual `f_int − f_ext`).
 /// When the evaluation wants no tangent ([`Want::Residual`]) the derivatives are ignored,
-/// and a load may skip computing them ([`Self::wants_tangent`]).
+/// and a load may skip computing them ([`Self::want`]).
 pub struct LoadOutput<'x> {
     residual: &'x mut [f64],
     tangent: &'x mut LineMatrix,
@@ -142,10 +142,11 @@ pub struct LoadOutput<'x> {
 }
 
 impl LoadOutput<'_> {
-    /// Whether the derivatives are wanted (the forces are, always).
+    /// What the evaluation wants: the forces always, the derivatives only with
+    /// [`Want::Tangent`].
     #[inline]
-    pub(crate) fn wants_tangent(&self) -> bool {
-        self.want.tangent()
+    pub(crate) fn want(&self) -> Want {
+        self.want
     }
 
     /// An external force (or moment) `f` on DOF `dof`.
