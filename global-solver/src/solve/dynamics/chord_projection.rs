@@ -103,6 +103,30 @@ pub(crate) fn project(
     }
 }
 
+/// The chord lengths a step from `start` to `end` predicts to first order: l_e + û_e·(Δx_b −
+/// Δx_a), with l_e and û_e the length and unit vector of chord e = [a, b] at `start` and
+/// Δx = end − start (a chord of zero length keeps it), into `out` (one per element). The
+/// exact length of the stepped chord exceeds this by |Δx_⊥|²/(2l) + O(Δx³), the
+/// second-order error [`project`] removes from a Newton step.
+pub(crate) fn linearised_lengths(
+    elements: &[[usize; 2]],
+    start: &[Vector3<f64>],
+    end: &[Vector3<f64>],
+    out: &mut Vec<f64>,
+) {
+    out.clear();
+    out.extend(elements.iter().map(|&[a, b]| {
+        let d = start[b] - start[a];
+        let l = d.norm();
+        if l > 0.0 {
+            let moved = (end[b] - start[b]) - (end[a] - start[a]);
+            l + d.dot(&moved) / l
+        } else {
+            l
+        }
+    }));
+}
+
 /// Solve the symmetric tridiagonal system (diagonal `diag`, off-diagonal `upper[i]` at
 /// (i, i+1) and (i+1, i)) in place: `rhs` becomes the solution, `upper` is overwritten
 /// (Thomas algorithm, stable for the positive definite G·W·Gᵀ + K⁻¹).
@@ -222,5 +246,52 @@ mod tests {
         let moved = 1.0 + g - x[1].x;
         let expected = g * w / (w + c);
         assert!((moved - expected).abs() < 1e-12, "{moved} vs {expected}");
+    }
+
+    /// A chain turned rigidly by a linearised rotation (Δx = θ·e_z × x: every chord
+    /// stretched to l·√(1 + θ²)) has linearised lengths equal to its start lengths, and
+    /// projecting onto them restores those lengths (rigid chords) to round-off; a chord
+    /// stretched along itself keeps its stretch (the linearisation is exact there).
+    #[test]
+    fn linearised_lengths_remove_the_second_order_stretch_of_a_rotation() {
+        let theta: f64 = 0.05;
+        let n = 6;
+        let start: Vec<Vector3<f64>> = (0..=n)
+            .map(|i| Vector3::new(i as f64 * 1.5, 0.2 * (i as f64).sin(), 0.0))
+            .collect();
+        let spin = Vector3::new(0.0, 0.0, theta);
+        let mut end: Vec<Vector3<f64>> = start.iter().map(|x| x + spin.cross(x)).collect();
+        let elements: Vec<[usize; 2]> = (0..n).map(|e| [e, e + 1]).collect();
+        let lengths: Vec<f64> = elements
+            .iter()
+            .map(|&[a, b]| (start[b] - start[a]).norm())
+            .collect();
+        let mut target = Vec::new();
+        linearised_lengths(&elements, &start, &end, &mut target);
+        for (t, l) in target.iter().zip(&lengths) {
+            assert!((t - l).abs() <= 1e-14 * l, "{t} {l}");
+        }
+        let stretched = (end[1] - end[0]).norm() - lengths[0];
+        assert!(stretched > 1e-3, "the step stretches the chords: {stretched}");
+        let inverse_mass = vec![1.0; n + 1];
+        let compliance = vec![0.0; n];
+        let chords = Chords {
+            elements: &elements,
+            target_m: &target,
+            compliance_m_per_n: &compliance,
+            inverse_mass: &inverse_mass,
+        };
+        project(&mut end, &chords, &mut ProjectionScratch::default());
+        for (&[a, b], l) in elements.iter().zip(&lengths) {
+            let gap = ((end[b] - end[a]).norm() - l).abs();
+            assert!(gap <= 1e-12, "chord {a}: {gap:e} m");
+        }
+        // An axial step: x₂ moved 1 mm along the chord.
+        let (s2, e2) = (
+            [Vector3::zeros(), Vector3::new(2.0, 0.0, 0.0)],
+            [Vector3::zeros(), Vector3::new(2.001, 0.0, 0.0)],
+        );
+        linearised_lengths(&[[0, 1]], &s2, &e2, &mut target);
+        assert!((target[0] - 2.001).abs() <= 1e-15, "{}", target[0]);
     }
 }

@@ -42,6 +42,14 @@ pub trait NewtonSystem {
     }
     /// DOFs eliminated (held or prescribed): their corrections are zero.
     fn constrained(&self) -> &[bool];
+    /// A second-order correction of a full Newton step (cf. the second-order correction of
+    /// SQP methods, Nocedal & Wright 2006, *Numerical Optimization*, §15.6): `config` is
+    /// `start` plus the full correction; the system may move it to remove the step's
+    /// second-order error in a stiff, constraint-like part of its residual (the chord
+    /// lengths of a near-inextensible line). Called only for iterates evaluated with their
+    /// tangent (never for one that may end the iterations), so the converged state is a
+    /// root of the residual as without it. The default: none.
+    fn correct_step(&mut self, _start: &Configuration, _config: &mut Configuration) {}
     /// The load scale of the current loads (total applied weight and point loads, N) and
     /// the mean element length (m), for the scale-aware default tolerances. The default:
     /// none known (the element forces and reactions alone set the scale).
@@ -383,6 +391,8 @@ fn solve_with<S: NewtonSystem>(
     let initial_fr = fr;
     // The merits of the last two full-step trials (a 2-cycle repeats the one before last).
     let mut trial_merits = [f64::NAN; 2];
+    // The largest corrections of the previous iteration (none before the first).
+    let mut previous: Option<(f64, f64)> = None;
     for iteration in 1..=settings.max_iterations {
         if !(fr.is_finite() && mr.is_finite()) {
             return Err(NewtonFailure::NonFinite { iteration });
@@ -397,7 +407,16 @@ fn solve_with<S: NewtonSystem>(
         copy_configuration(start, config);
         let m0 = measure.merit;
         config.apply(delta, 1.0);
-        system.evaluate_for(config, trial_work, trial_want(delta, settings));
+        let want = trial_want(
+            error_estimate(correction_maxima(delta, 1.0), previous),
+            settings,
+        );
+        if want == Want::Tangent {
+            // Not at an iterate that may end the iterations: its correction must not add
+            // to the error the tolerances bound.
+            system.correct_step(start, config);
+        }
+        system.evaluate_for(config, trial_work, want);
         let mut trial_measure = scaled.measure(trial_work);
         let m1 = trial_measure.merit;
         let cycling = two_cycle(iteration, m1, trial_merits[0]);
@@ -425,7 +444,9 @@ fn solve_with<S: NewtonSystem>(
             residual: (fr, mr),
             tolerance: measure.tolerance,
             correction: correction_maxima(delta, alpha),
+            error: error_estimate(correction_maxima(delta, alpha), previous),
         };
+        previous = Some(it.correction);
         it.log();
         if work.evaluated == Want::Residual {
             // The iterate was evaluated without its tangent because it could end the
@@ -464,16 +485,42 @@ fn solve_with<S: NewtonSystem>(
 /// be used); else the residual and the tangent. (A line search that shortens the step
 /// evaluates its final iterate in full; a residual-only iterate that does not converge is
 /// completed with its tangent, [`solve`].)
-fn trial_want(delta: &[f64], settings: &NewtonSettings) -> Want {
-    if corrections_within_tolerance(correction_maxima(delta, 1.0), settings) {
+fn trial_want(error: (f64, f64), settings: &NewtonSettings) -> Want {
+    if corrections_within_tolerance(error, settings) {
         Want::Residual
     } else {
         Want::Tangent
     }
 }
 
-/// The largest displacement and rotation corrections `(du, dw)` (m, rad) within their
-/// tolerances.
+/// The largest contraction rate Θ of the corrections at which the iterate's error is
+/// estimated from it (beyond, the correction itself stands for the error).
+const CONTRACTION_FOR_ESTIMATE: f64 = 0.5;
+
+/// The estimated error `(m, rad)` of the iterate reached by a correction of largest
+/// components `correction`, after one of `previous`: with the contraction Θ = |δₖ|/|δₖ₋₁|
+/// of each part, ‖xₖ − x*‖ ≤ Θ/(1 − Θ)·|δₖ| for a contraction of rate Θ (the a posteriori
+/// estimate of Newton-type iterations, Deuflhard 2004, *Newton Methods for Nonlinear
+/// Problems*, §2.1.2; under quadratic convergence the true error is smaller still). When Θ
+/// is not below [`CONTRACTION_FOR_ESTIMATE`], or on the first iteration, the correction
+/// itself: the estimate is never larger than the correction.
+fn error_estimate(correction: (f64, f64), previous: Option<(f64, f64)>) -> (f64, f64) {
+    let Some((pu, pw)) = previous else {
+        return correction;
+    };
+    let part = |d: f64, p: f64| {
+        let theta = d / p;
+        if p > 0.0 && theta < CONTRACTION_FOR_ESTIMATE {
+            d * theta / (1.0 - theta)
+        } else {
+            d
+        }
+    };
+    (part(correction.0, pu), part(correction.1, pw))
+}
+
+/// The largest displacement and rotation corrections (or errors) `(du, dw)` (m, rad) within
+/// their tolerances.
 fn corrections_within_tolerance((du, dw): (f64, f64), settings: &NewtonSettings) -> bool {
     du <= settings.displacement_tolerance_m && dw <= settings.rotation_tolerance_rad
 }
@@ -587,13 +634,15 @@ struct Iterate {
     residual: (f64, f64),
     tolerance: (f64, f64),
     correction: (f64, f64),
+    /// The estimated error of the iterate ([`error_estimate`]), m and rad.
+    error: (f64, f64),
 }
 
 impl Iterate {
     /// Corrections and out-of-balance within their tolerances: the first criterion of
     /// [`termination`].
     fn within_tolerance(&self, settings: &NewtonSettings) -> bool {
-        corrections_within_tolerance(self.correction, settings) && self.residual_within_tolerance()
+        corrections_within_tolerance(self.error, settings) && self.residual_within_tolerance()
     }
 
     /// The largest out-of-balance force and moment within their tolerances.
@@ -611,10 +660,12 @@ impl Iterate {
                 residual: (fr, mr),
                 tolerance: (tf, tm),
                 correction: (du, dw),
+                error: (eu, ew),
             } = *self;
             log::debug!(
                 "Newton iteration {iteration}: step {alpha}, residual {fr:.3e} N {mr:.3e} N·m \
-                 (tolerance {tf:.1e}, {tm:.1e}), largest correction {du:.3e} m {dw:.3e} rad"
+                 (tolerance {tf:.1e}, {tm:.1e}), largest correction {du:.3e} m {dw:.3e} rad \
+                 (estimated error {eu:.1e} m {ew:.1e} rad)"
             );
         }
     }
@@ -635,7 +686,7 @@ fn termination(
     stall: &mut StallWatch,
 ) -> Result<Option<Termination>, NewtonFailure> {
     let ((fr, _), (tf, tm)) = (it.residual, it.tolerance);
-    if !corrections_within_tolerance(it.correction, settings) {
+    if !corrections_within_tolerance(it.error, settings) {
         stall.reset();
         return Ok(None);
     }
@@ -743,4 +794,29 @@ fn correction_maxima(delta: &[f64], alpha: f64) -> (f64, f64) {
         lanes[0].max(lanes[1]).max(lanes[2]),
         lanes[3].max(lanes[4]).max(lanes[5]),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The error estimate: the correction itself on the first iteration, at a slow
+    /// contraction (Θ ≥ ½) and after a zero correction; Θ/(1 − Θ)·|δ| when contracting
+    /// fast, each part on its own; never above the correction.
+    #[test]
+    fn error_estimate_is_the_contraction_bound_and_never_above_the_correction() {
+        assert_eq!(error_estimate((2e-5, 3e-6), None), (2e-5, 3e-6));
+        let (u, w) = error_estimate((2e-5, 3e-6), Some((2e-3, 4e-6)));
+        let theta = 2e-5 / 2e-3;
+        assert!((u - 2e-5 * theta / (1.0 - theta)).abs() <= 1e-22, "{u}");
+        assert_eq!(w, 3e-6, "Θ = 0.75: the correction");
+        assert_eq!(error_estimate((1e-6, 1e-6), Some((0.0, 2e-6))), (1e-6, 1e-6 * 1.0));
+        let mut x = 0.37_f64;
+        for _ in 0..1000 {
+            x = (x * 3.7).fract();
+            let (d, p) = (x * 1e-3, (x * 7.3).fract() * 1e-3);
+            let (e, _) = error_estimate((d, 0.0), Some((p, 0.0)));
+            assert!(e <= d && e >= 0.0, "{d} {p} {e}");
+        }
+    }
 }

@@ -44,6 +44,8 @@ mod residual_only_tests;
 mod restart;
 mod start;
 mod step;
+#[cfg(test)]
+mod step_correction_tests;
 
 /// The converged state at the start of a step.
 #[derive(Debug, PartialEq)]
@@ -287,6 +289,9 @@ impl Predictor {
 /// A line in dynamics.
 pub struct DynamicProblem<'a> {
     pub predictor: Predictor,
+    /// Correct every Newton step that cannot end a time step's iterations to the chord
+    /// lengths of its linearisation (the default; off only to measure what it saves).
+    pub step_correction: bool,
     /// Internal forces, weight, point loads at their dynamic factors, seabed, history state.
     pub statics: StaticProblem<'a>,
     pub coefficients: Coefficients,
@@ -356,6 +361,9 @@ struct ChordWork {
     inverse_mass: Vec<f64>,
     target_m: Vec<f64>,
     compliance_m_per_n: Vec<f64>,
+    /// The chord lengths of a Newton step's linearisation (the second-order correction's
+    /// targets, [`DynamicProblem::correct_step_chord_lengths`]).
+    step_target_m: Vec<f64>,
     scratch: super::chord_projection::ProjectionScratch,
 }
 
@@ -371,6 +379,7 @@ impl<'a> DynamicProblem<'a> {
         let predictor = Predictor::for_scheme(&coefficients);
         Self {
             predictor,
+            step_correction: true,
             statics,
             coefficients,
             damping,

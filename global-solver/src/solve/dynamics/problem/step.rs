@@ -168,6 +168,39 @@ impl DynamicProblem<'_> {
         self.work.chords = w;
     }
 
+    /// The second-order correction of a Newton step from `start` to `config`
+    /// ([`NewtonSystem::correct_step`]): the free nodes moved to the chord lengths the
+    /// step's linearisation predicted ([`chord_projection::linearised_lengths`]), with the
+    /// weights and compliances of the step's predictor correction
+    /// ([`Self::correct_chord_lengths`]). A transverse correction δ of a chord of length l
+    /// stretches it by δ²/(2l) beyond its linearisation — with EA = 5e8 N and l = 2.5 m a
+    /// 3 cm correction at the whipping touchdown is 1.8e-4 m and 3.6e4 N of spurious axial
+    /// force, which the next iteration would have to undo; this removes it before the
+    /// iterate is evaluated. Rotations are left as the step put them.
+    fn correct_step_chord_lengths(&mut self, start: &Configuration, config: &mut Configuration) {
+        let mut w = std::mem::take(&mut self.work.chords);
+        if w.elements.is_empty() {
+            self.work.chords = w;
+            return;
+        }
+        let mut target = std::mem::take(&mut w.step_target_m);
+        chord_projection::linearised_lengths(
+            &w.elements,
+            &start.positions,
+            &config.positions,
+            &mut target,
+        );
+        let chords = chord_projection::Chords {
+            elements: &w.elements,
+            target_m: &target,
+            compliance_m_per_n: &w.compliance_m_per_n,
+            inverse_mass: &w.inverse_mass,
+        };
+        chord_projection::project(&mut config.positions, &chords, &mut w.scratch);
+        w.step_target_m = target;
+        self.work.chords = w;
+    }
+
     /// The converged end-of-step state (call after Newton converged at `config`; commits
     /// the history).
     pub(crate) fn finish_step(&mut self, config: &Configuration) -> StepState {
@@ -263,6 +296,12 @@ impl DynamicProblem<'_> {
 impl NewtonSystem for DynamicProblem<'_> {
     /// The step's residual (module documentation of the parent) and, as `want` asks, its
     /// iteration matrix `K + c_d·C + c_m·M`.
+    fn correct_step(&mut self, start: &Configuration, config: &mut Configuration) {
+        if self.step_correction {
+            self.correct_step_chord_lengths(start, config);
+        }
+    }
+
     fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
         self.kinematics(config);
         let c = self.coefficients;
