@@ -272,7 +272,10 @@ mod tests {
             assert!((t - l).abs() <= 1e-14 * l, "{t} {l}");
         }
         let stretched = (end[1] - end[0]).norm() - lengths[0];
-        assert!(stretched > 1e-3, "the step stretches the chords: {stretched}");
+        assert!(
+            stretched > 1e-3,
+            "the step stretches the chords: {stretched}"
+        );
         let inverse_mass = vec![1.0; n + 1];
         let compliance = vec![0.0; n];
         let chords = Chords {

@@ -74,6 +74,11 @@ pub trait NewtonSystem {
         f.factorise(tangent)?;
         f.solve_in_place(b)
     }
+    /// The factorisation of the tangent last solved with, when the system keeps it (for a
+    /// chord step, [`chord_correction`]); the default: none kept, no chord steps.
+    fn kept_factorisation(&mut self) -> Option<&mut LineFactorisation> {
+        None
+    }
     /// The work space of the previous [`solve`] on this system, to be reused (a system
     /// solved once per time step keeps it; default: none kept, a fresh one per solve).
     fn take_newton_scratch(&mut self) -> NewtonScratch {
@@ -283,6 +288,29 @@ fn ratio_to_floor(r: &[f64], floor: &[f64], constrained: &[bool]) -> f64 {
         })
 }
 
+/// The correction `K₀·δ = −r` of a **chord step** into `delta` (zero at held DOFs), with
+/// the system's kept factorisation of the last tangent `K₀`: taken (once in a row) after an
+/// iterate whose corrections met their tolerances was evaluated without its tangent and
+/// its residual was not yet within tolerance. That iterate's tangent differs from `K₀` by
+/// O(|δ|) of the small last correction, so the chord step (one step of modified Newton)
+/// contracts its residual by O(|δ|) too, for a solve with the kept factors instead of a
+/// tangent evaluation and a factorisation. Its iterate is tested as any other (with its
+/// tangent computed if it does not end the iterations).
+fn chord_correction<S: NewtonSystem>(
+    system: &mut S,
+    work: &Assembly,
+    constrained: &[bool],
+    delta: &mut [f64],
+) -> Result<(), SingularMatrix> {
+    for (i, &c) in constrained.iter().enumerate() {
+        delta[i] = if c { 0.0 } else { -work.residual[i] };
+    }
+    system
+        .kept_factorisation()
+        .expect("chord steps only for systems that keep their factorisation")
+        .solve_in_place(delta)
+}
+
 /// The scaled residual norm of the line search, `√Σ (r_i / tol_i)²` over the free DOFs, with
 /// the tolerances `(tf, tm)` of forces and moments (infinite when the sum overflows).
 fn scaled_norm(r: &[f64], constrained: &[bool], (tf, tm): (f64, f64)) -> f64 {
@@ -393,11 +421,20 @@ fn solve_with<S: NewtonSystem>(
     let mut trial_merits = [f64::NAN; 2];
     // The largest corrections of the previous iteration (none before the first).
     let mut previous: Option<(f64, f64)> = None;
+    // Chord steps ([`chord_correction`]): possible when the system keeps its factorisation;
+    // whether the next correction is one.
+    let (keeps_factorisation, mut chord_step) = (system.kept_factorisation().is_some(), false);
     for iteration in 1..=settings.max_iterations {
         if !(fr.is_finite() && mr.is_finite()) {
             return Err(NewtonFailure::NonFinite { iteration });
         }
-        correction(system, work, constrained, delta).map_err(|e| NewtonFailure::Singular {
+        let after_chord_step = std::mem::take(&mut chord_step);
+        if after_chord_step {
+            chord_correction(system, work, constrained, delta)
+        } else {
+            correction(system, work, constrained, delta)
+        }
+        .map_err(|e| NewtonFailure::Singular {
             iteration,
             equation: e.equation,
         })?;
@@ -419,6 +456,18 @@ fn solve_with<S: NewtonSystem>(
         system.evaluate_for(config, trial_work, want);
         let mut trial_measure = scaled.measure(trial_work);
         let m1 = trial_measure.merit;
+        let reduced = m1 < m0; // false for a NaN merit
+        if after_chord_step && !reduced {
+            // The chord step did not reduce the residual (the tangent changed more than the
+            // small correction suggested, e.g. sliders of a hysteretic law that began to
+            // slip): back to its start, which gets its tangent and a Newton correction.
+            copy_configuration(config, start);
+            system.evaluate_for(config, work, Want::Tangent);
+            log::debug!(
+                "Newton iteration {iteration}: chord step undone (merit {m1:.3e} ≥ {m0:.3e})"
+            );
+            continue;
+        }
         let cycling = two_cycle(iteration, m1, trial_merits[0]);
         trial_merits = [trial_merits[1], m1];
         let alpha = if settings.line_search && (cycling || line_search_needed(iteration, m0, m1)) {
@@ -452,7 +501,8 @@ fn solve_with<S: NewtonSystem>(
             // The iterate was evaluated without its tangent because it could end the
             // iterations (`trial_want`): it does, or its tangent is computed now.
             let converged = it.within_tolerance(settings);
-            log_residual_only(iteration, converged);
+            chord_step = !converged && keeps_factorisation && !after_chord_step && alpha == 1.0;
+            log_residual_only(iteration, converged, chord_step);
             if converged {
                 return Ok(NewtonOutcome {
                     iterations: iteration,
@@ -460,6 +510,12 @@ fn solve_with<S: NewtonSystem>(
                     moment_residual_nm: mr,
                     termination: Termination::Tolerance,
                 });
+            }
+            if chord_step {
+                // Its corrections are within tolerance, its residual not (yet): the next
+                // correction with the last factorisation; the termination tests (round-off
+                // floor, stall) wait for an iterate with its tangent.
+                continue;
             }
             system.evaluate_for(config, work, Want::Tangent);
         }
@@ -527,10 +583,12 @@ fn corrections_within_tolerance((du, dw): (f64, f64), settings: &NewtonSettings)
 
 /// Diagnostics (`-vv`): whether a residual-only evaluation ended the iterations or its
 /// tangent had to be computed.
-fn log_residual_only(iteration: u32, converged: bool) {
+fn log_residual_only(iteration: u32, converged: bool, chord_step: bool) {
     if log::log_enabled!(log::Level::Debug) {
         let what = if converged {
             "converged"
+        } else if chord_step {
+            "not converged, chord step next"
         } else {
             "not converged, tangent computed"
         };
@@ -810,7 +868,10 @@ mod tests {
         let theta = 2e-5 / 2e-3;
         assert!((u - 2e-5 * theta / (1.0 - theta)).abs() <= 1e-22, "{u}");
         assert_eq!(w, 3e-6, "Θ = 0.75: the correction");
-        assert_eq!(error_estimate((1e-6, 1e-6), Some((0.0, 2e-6))), (1e-6, 1e-6 * 1.0));
+        assert_eq!(
+            error_estimate((1e-6, 1e-6), Some((0.0, 2e-6))),
+            (1e-6, 1e-6 * 1.0)
+        );
         let mut x = 0.37_f64;
         for _ in 0..1000 {
             x = (x * 3.7).fract();

@@ -292,6 +292,13 @@ pub struct DynamicProblem<'a> {
     /// Correct every Newton step that cannot end a time step's iterations to the chord
     /// lengths of its linearisation (the default; off only to measure what it saves).
     pub step_correction: bool,
+    /// Offer Newton its chord steps ([`NewtonSystem::kept_factorisation`]): on unless a
+    /// section law is hysteretic — there a slider that begins to slip changes the tangent
+    /// by far more than the small last correction suggests (on the shipped hysteretic
+    /// examples chord steps cost iterations and subdivided steps).
+    ///
+    /// [`NewtonSystem::kept_factorisation`]: crate::solve::statics::NewtonSystem::kept_factorisation
+    pub chord_steps: bool,
     /// Internal forces, weight, point loads at their dynamic factors, seabed, history state.
     pub statics: StaticProblem<'a>,
     pub coefficients: Coefficients,
@@ -377,9 +384,15 @@ impl<'a> DynamicProblem<'a> {
         element_masses: Vec<ElementMass>,
     ) -> Self {
         let predictor = Predictor::for_scheme(&coefficients);
+        let hysteretic = statics
+            .line
+            .elements
+            .iter()
+            .any(|e| e.local.law.is_hysteretic());
         Self {
             predictor,
             step_correction: true,
+            chord_steps: !hysteretic,
             statics,
             coefficients,
             damping,

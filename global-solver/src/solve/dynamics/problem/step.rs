@@ -8,7 +8,7 @@ use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::evaluation::Want;
 use crate::fem::rotation::{exp_map, inverse_tangent, log_map};
 use crate::solve::dynamics::chord_projection;
-use crate::solve::linear::{LineMatrix, SingularMatrix};
+use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
 use crate::solve::statics::newton::NewtonScratch;
 use crate::solve::statics::NewtonSystem;
 use nalgebra::{Matrix3, Vector3};
@@ -406,5 +406,8 @@ impl NewtonSystem for DynamicProblem<'_> {
     ) -> Result<(), SingularMatrix> {
         self.work.factorisation.factorise(tangent)?;
         self.work.factorisation.solve_in_place(b)
+    }
+    fn kept_factorisation(&mut self) -> Option<&mut LineFactorisation> {
+        self.chord_steps.then_some(&mut self.work.factorisation)
     }
 }

@@ -5,13 +5,17 @@
 //! and z at 10 s after a 10 s ramp: the touchdown zone whips from ≈ 14 s), runs with and
 //! without the correction end at the state of a reference run without it and with tolerances
 //! 100× tighter, within the default tolerances' reach (positions 1e-4 m, 1e-6 of the top
-//! tension); and the correction saves iterations.
+//! tension); and the correction saves iterations. Chord steps: see the last test.
 
 use super::DynamicProblem;
 use super::StepState;
 use crate::fem::assembly::Assembly;
+use crate::fem::configuration::Configuration;
+use crate::fem::evaluation::Want;
 use crate::solve::dynamics::integrator::{run, RunStatistics};
 use crate::solve::dynamics::setup::{dynamic_problem, loop_settings};
+use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
+use crate::solve::statics::newton::{solve, LoadScale};
 use crate::solve::statics::NewtonSystem;
 use std::path::Path;
 
@@ -121,5 +125,102 @@ fn step_correction_saves_iterations_and_ends_at_the_same_state() {
         "iterations with {} without {}",
         with.newton_iterations,
         without.newton_iterations
+    );
+}
+
+/// The problem with its chord steps on or off ([`NewtonSystem::kept_factorisation`]),
+/// counting the tangent evaluations.
+struct Counted<'p, 'a> {
+    problem: &'p mut DynamicProblem<'a>,
+    chord_steps: bool,
+    tangents: usize,
+}
+
+impl NewtonSystem for Counted<'_, '_> {
+    fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
+        self.tangents += usize::from(want == Want::Tangent);
+        self.problem.evaluate_for(config, out, want);
+    }
+    fn constrained(&self) -> &[bool] {
+        self.problem.constrained()
+    }
+    fn correct_step(&mut self, start: &Configuration, config: &mut Configuration) {
+        self.problem.correct_step(start, config);
+    }
+    fn load_scale(&self) -> LoadScale {
+        self.problem.load_scale()
+    }
+    fn iterate_diverged(&self, work: &Assembly) -> bool {
+        self.problem.iterate_diverged(work)
+    }
+    fn solve_linear(
+        &mut self,
+        tangent: &mut LineMatrix,
+        b: &mut [f64],
+    ) -> Result<(), SingularMatrix> {
+        self.problem.solve_linear(tangent, b)
+    }
+    fn kept_factorisation(&mut self) -> Option<&mut LineFactorisation> {
+        if self.chord_steps {
+            self.problem.kept_factorisation()
+        } else {
+            None
+        }
+    }
+}
+
+/// Chord steps (a solve with the kept factorisation after an iterate whose corrections met
+/// their tolerances but whose residual did not) save tangent evaluations and change no
+/// converged step beyond the tolerances: 150 steps (15 s, into the whipping) of the riser
+/// above, stepped side by side with and without them; every step's end positions within
+/// 1e-5 m (the displacement tolerance) of each other, and ≥ 5 % fewer tangents (324 against
+/// 348 when written).
+#[test]
+fn chord_steps_save_tangents_and_keep_the_steps() {
+    let a = analysis(200);
+    let statics = crate::solve::statics::run_statics(&a, |_| {});
+    assert!(statics.converged(), "statics: {:?}", statics.failure);
+    let d = a.model.dynamics.as_ref().expect("dynamics");
+    let config = statics.stages.last().expect("stages").configuration.clone();
+    let line = &statics.line;
+    let settings = loop_settings(d).newton;
+    let mut problems = [
+        dynamic_problem(&a, d, &statics, &config),
+        dynamic_problem(&a, d, &statics, &config),
+    ];
+    let mut work = Assembly::new(line);
+    let mut states = problems
+        .each_mut()
+        .map(|p| p.initial_state(&config, 0.0, &mut work));
+    let mut configs = [config.clone(), config.clone()];
+    let mut tangents = [0, 0];
+    let mut largest_gap: f64 = 0.0;
+    for step in 1..=150 {
+        for (k, p) in problems.iter_mut().enumerate() {
+            p.begin_step(&states[k], d.time_step_s, &mut configs[k]);
+            let mut system = Counted {
+                problem: p,
+                chord_steps: k == 0,
+                tangents: 0,
+            };
+            solve(&mut system, &mut configs[k], &settings, &mut work)
+                .unwrap_or_else(|e| panic!("step {step}: {e}"));
+            tangents[k] += system.tangents;
+            states[k] = p.finish_step(&configs[k]);
+        }
+        let gap = configs[0]
+            .positions
+            .iter()
+            .zip(&configs[1].positions)
+            .map(|(x, y)| (x - y).norm())
+            .fold(0.0, f64::max);
+        largest_gap = largest_gap.max(gap);
+    }
+    assert!(largest_gap <= 1e-5, "steps apart by {largest_gap:e} m");
+    assert!(
+        (tangents[0] as f64) < 0.95 * tangents[1] as f64,
+        "tangent evaluations with chord steps {} without {}",
+        tangents[0],
+        tangents[1]
     );
 }
