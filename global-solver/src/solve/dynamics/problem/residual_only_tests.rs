@@ -10,58 +10,15 @@
 //! current is not added: the weightless first stage with a free end does not converge under
 //! it, with or without this change.)
 
-use super::DynamicProblem;
+use super::observed_system::Observed;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::Configuration;
 use crate::fem::evaluation::Want;
 use crate::input::NewtonSettings;
 use crate::solve::dynamics::setup::{dynamic_problem, loop_settings};
-use crate::solve::linear::{LineMatrix, SingularMatrix};
-use crate::solve::statics::newton::{solve, LoadScale, NewtonScratch};
+use crate::solve::statics::newton::solve;
 use crate::solve::statics::NewtonSystem;
 use std::path::PathBuf;
-
-/// A system that evaluates every tangent (Newton before issue 18's residual-only
-/// evaluations), or counts the residual-only evaluations asked for.
-struct Wrapped<'p, 'a> {
-    problem: &'p mut DynamicProblem<'a>,
-    always_full: bool,
-    residual_only: usize,
-}
-
-impl NewtonSystem for Wrapped<'_, '_> {
-    fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
-        let want = if self.always_full {
-            Want::Tangent
-        } else {
-            want
-        };
-        self.residual_only += usize::from(want == Want::Residual);
-        self.problem.evaluate_for(config, out, want);
-    }
-    fn constrained(&self) -> &[bool] {
-        self.problem.constrained()
-    }
-    fn load_scale(&self) -> LoadScale {
-        self.problem.load_scale()
-    }
-    fn iterate_diverged(&self, work: &Assembly) -> bool {
-        self.problem.iterate_diverged(work)
-    }
-    fn solve_linear(
-        &mut self,
-        tangent: &mut LineMatrix,
-        b: &mut [f64],
-    ) -> Result<(), SingularMatrix> {
-        self.problem.solve_linear(tangent, b)
-    }
-    fn take_newton_scratch(&mut self) -> NewtonScratch {
-        self.problem.take_newton_scratch()
-    }
-    fn keep_newton_scratch(&mut self, scratch: NewtonScratch) {
-        self.problem.keep_newton_scratch(scratch)
-    }
-}
 
 /// The bit patterns of everything an evaluation hands on besides its tangent: residual,
 /// internal and seabed force, section forces, frames, chord lengths, scales, seabed outputs.
@@ -164,18 +121,11 @@ fn residual_only_evaluations_change_no_residual_iterate_or_iteration_count() {
         );
         compared += 1;
         // Newton with and without the residual-only evaluations.
-        let mut l = Wrapped {
-            problem: &mut lazy,
-            always_full: false,
-            residual_only: 0,
-        };
+        let mut l = Observed::new(&mut lazy);
         let ol = solve(&mut l, &mut c_lazy, &settings, &mut w_lazy).expect("lazy step");
         residual_only += l.residual_only;
-        let mut f = Wrapped {
-            problem: &mut full,
-            always_full: true,
-            residual_only: 0,
-        };
+        let mut f = Observed::new(&mut full);
+        f.always_full = true;
         let of = solve(&mut f, &mut c_full, &settings, &mut w_full).expect("full step");
         assert_eq!(ol, of, "step {step}: Newton outcome");
         assert_eq!(config_bits(&c_lazy), config_bits(&c_full), "step {step}");

@@ -7,15 +7,12 @@
 //! 100× tighter, within the default tolerances' reach (positions 1e-4 m, 1e-6 of the top
 //! tension); and the correction saves iterations. Chord steps: see the last test.
 
-use super::DynamicProblem;
-use super::StepState;
+use super::observed_system::Observed;
+use super::{DynamicProblem, StepState};
 use crate::fem::assembly::Assembly;
-use crate::fem::configuration::Configuration;
-use crate::fem::evaluation::Want;
 use crate::solve::dynamics::integrator::{run, RunStatistics};
 use crate::solve::dynamics::setup::{dynamic_problem, loop_settings};
-use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
-use crate::solve::statics::newton::{solve, LoadScale};
+use crate::solve::statics::newton::solve;
 use crate::solve::statics::NewtonSystem;
 use std::path::Path;
 
@@ -128,47 +125,6 @@ fn step_correction_saves_iterations_and_ends_at_the_same_state() {
     );
 }
 
-/// The problem with its chord steps on or off ([`NewtonSystem::kept_factorisation`]),
-/// counting the tangent evaluations.
-struct Counted<'p, 'a> {
-    problem: &'p mut DynamicProblem<'a>,
-    chord_steps: bool,
-    tangents: usize,
-}
-
-impl NewtonSystem for Counted<'_, '_> {
-    fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
-        self.tangents += usize::from(want == Want::Tangent);
-        self.problem.evaluate_for(config, out, want);
-    }
-    fn constrained(&self) -> &[bool] {
-        self.problem.constrained()
-    }
-    fn correct_step(&mut self, start: &Configuration, config: &mut Configuration) {
-        self.problem.correct_step(start, config);
-    }
-    fn load_scale(&self) -> LoadScale {
-        self.problem.load_scale()
-    }
-    fn iterate_diverged(&self, work: &Assembly) -> bool {
-        self.problem.iterate_diverged(work)
-    }
-    fn solve_linear(
-        &mut self,
-        tangent: &mut LineMatrix,
-        b: &mut [f64],
-    ) -> Result<(), SingularMatrix> {
-        self.problem.solve_linear(tangent, b)
-    }
-    fn kept_factorisation(&mut self) -> Option<&mut LineFactorisation> {
-        if self.chord_steps {
-            self.problem.kept_factorisation()
-        } else {
-            None
-        }
-    }
-}
-
 /// Chord steps (a solve with the kept factorisation after an iterate whose corrections met
 /// their tolerances but whose residual did not) save tangent evaluations and change no
 /// converged step beyond the tolerances: 150 steps (15 s, into the whipping) of the riser
@@ -198,11 +154,8 @@ fn chord_steps_save_tangents_and_keep_the_steps() {
     for step in 1..=150 {
         for (k, p) in problems.iter_mut().enumerate() {
             p.begin_step(&states[k], d.time_step_s, &mut configs[k]);
-            let mut system = Counted {
-                problem: p,
-                chord_steps: k == 0,
-                tangents: 0,
-            };
+            let mut system = Observed::new(p);
+            system.chord_steps = k == 0;
             solve(&mut system, &mut configs[k], &settings, &mut work)
                 .unwrap_or_else(|e| panic!("step {step}: {e}"));
             tangents[k] += system.tangents;
