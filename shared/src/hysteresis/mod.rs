@@ -35,6 +35,8 @@ pub mod tension_family;
 #[cfg(test)]
 mod iwan_tests;
 #[cfg(test)]
+mod tension_family_fused_tests;
+#[cfg(test)]
 mod tension_family_tests;
 #[cfg(test)]
 mod test_support;
@@ -47,5 +49,5 @@ pub use masing::{
 pub use response::{backbone_elastic_response, BendingResponse};
 pub use tension_family::{
     blended_weight, EnergyTensionDerivatives, TensionBracket, TensionFamilyError, TensionFamilyLaw,
-    TENSION_BLEND_FRACTION,
+    TensionTermsResponse, TENSION_BLEND_FRACTION,
 };

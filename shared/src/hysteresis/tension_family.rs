@@ -30,6 +30,8 @@
 //! tension. At each Newton iteration call [`TensionFamilyLaw::respond`] with the element's
 //! current effective tension; for a fully consistent tangent of the coupled problem add
 //! ∂M/∂T·∂T/∂(axial strain) from [`TensionFamilyLaw::moment_tension_derivative`].
+//! [`TensionFamilyLaw::respond_with_tension_terms`] gives the response, the stored energy's
+//! tension derivatives and ∂M/∂T in one pass over the sliders, the same bit for bit.
 //!
 //! # Rejected alternatives
 //! - *Tension-dependent slip curvatures* (interpolating the normalised backbone so that the
@@ -46,6 +48,10 @@
 //!
 //! [`union_curvature_grid`]: crate::bending_table::union_curvature_grid
 //! [`IwanLaw`]: super::IwanLaw
+
+mod fused;
+
+pub use fused::TensionTermsResponse;
 
 use super::backbone_family::BackboneFamily;
 use super::iwan::{dissipation_with, respond_with, slope_drops, IwanState};

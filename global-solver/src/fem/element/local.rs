@@ -17,7 +17,7 @@
 //! without slip absorbs or injects energy.
 
 use crate::fem::evaluation::Want;
-use crate::fem::section_law::{BendingResponse, SectionLaw, SectionState};
+use crate::fem::section_law::{BendingResponse, SectionLaw, SectionState, TensionTermsResponse};
 use crate::fem::state::GAUSS_POINTS;
 use nalgebra::{SMatrix, SVector};
 
@@ -131,15 +131,19 @@ fn add_bending_at_gauss_point(
     let l0 = props.length_m;
     let (b1, b2) = curvature_coefficients(GAUSS_XI[g], l0);
     let kappa = [b1 * d[2] + b2 * d[5], b1 * d[3] + b2 * d[6]];
-    let pipe = props.law.respond(committed, kappa, n, trial);
+    // The law's moment (and tangent), ∂Ψ_b/∂T with its derivatives and ∂M/∂T in one pass.
+    let TensionTermsResponse {
+        bending: pipe,
+        energy: psi_t,
+        moment_tension: dm_dt,
+    } = props
+        .law
+        .respond_with_tension_terms(committed, kappa, n, trial, want.tangent());
     let BendingResponse {
         moment_nm,
         tangent_nm2,
     } = crate::fem::stiffener::with_stiffener(props.stiffener.as_deref(), g, kappa, pipe);
     if !want.tangent() {
-        let psi_t = props
-            .law
-            .energy_tension_derivative(committed, trial, kappa, n);
         r.gauss_curvature_per_m[g] = kappa;
         r.gauss_moment_nm[g] = moment_nm;
         let f = &mut r.force;
@@ -154,11 +158,7 @@ fn add_bending_at_gauss_point(
     }
     // Tension–bending coupling of table laws: ∂M/∂T·∂T/∂d₀ with T = EA·d₀/l₀ (zero for
     // the linear law). It makes the local tangent unsymmetric; the band LU handles it.
-    let dm_dt = props.law.moment_tension_derivative(trial, kappa, n);
     // The free energy's axial term: N += EA·w_g·∂Ψ_b/∂T, with its derivatives in ū and κ.
-    let psi_t = props
-        .law
-        .energy_tension_derivative(committed, trial, kappa, n);
     r.gauss_curvature_per_m[g] = kappa;
     r.gauss_moment_nm[g] = moment_nm;
     let (f, k) = (&mut r.force, &mut r.tangent);

@@ -45,7 +45,9 @@
 //! the bending hysteresis energy of the line ([`element_dissipation_j`]).
 
 pub use riser_shared::hysteresis::BackboneFamily;
-pub use riser_shared::hysteresis::{BendingResponse, EnergyTensionDerivatives};
+pub use riser_shared::hysteresis::{
+    BendingResponse, EnergyTensionDerivatives, TensionTermsResponse,
+};
 
 use riser_shared::bending_table::{Backbone, BendingTable};
 use riser_shared::hysteresis::{IwanState, TensionFamilyError, TensionFamilyLaw};
@@ -224,6 +226,50 @@ impl SectionLaw {
                     .respond(h.committed(committed), kappa_per_m, effective_tension_n, t)
             }
         }
+    }
+
+    /// [`Self::respond`], [`Self::energy_tension_derivative`] and, when `with_tangent`,
+    /// [`Self::moment_tension_derivative`] in one call, the same bit for bit: the hysteretic
+    /// law locates its tension bracket once and walks its sliders once
+    /// ([`TensionFamilyLaw::respond_with_tension_terms`]). Without `with_tangent` the hysteretic
+    /// law leaves the tangent ∂M/∂κ zero, and ∂M/∂T is zero for every law.
+    pub(crate) fn respond_with_tension_terms(
+        &self,
+        committed: &SectionState,
+        kappa_per_m: [f64; 2],
+        effective_tension_n: f64,
+        trial: &mut SectionState,
+        with_tangent: bool,
+    ) -> TensionTermsResponse {
+        let SectionLaw::Hysteretic(h) = self else {
+            let bending = self.respond(committed, kappa_per_m, effective_tension_n, trial);
+            let energy =
+                self.energy_tension_derivative(committed, trial, kappa_per_m, effective_tension_n);
+            // Both elastic laws' ∂²Ψ_b/∂T∂κ is their ∂M/∂T, the same computation.
+            let moment_tension = if with_tangent {
+                energy.d2psi_dt_dkappa
+            } else {
+                [0.0; 2]
+            };
+            return TensionTermsResponse {
+                bending,
+                energy,
+                moment_tension,
+            };
+        };
+        if !matches!(trial, SectionState::Hysteretic(_)) {
+            *trial = SectionState::Hysteretic(IwanState::default());
+        }
+        let SectionState::Hysteretic(t) = trial else {
+            unreachable!()
+        };
+        h.iwan.respond_with_tension_terms(
+            h.committed(committed),
+            kappa_per_m,
+            effective_tension_n,
+            t,
+            with_tangent,
+        )
     }
 
     /// `∂M/∂T` at fixed curvature (N·m per N of effective tension) for the response that

@@ -1,0 +1,156 @@
+//! The fused evaluation of the tension family ([`TensionFamilyLaw::respond_with_tension_terms`])
+//! against the three separate calls, bit for bit.
+
+use super::test_support::*;
+use super::*;
+use crate::bending_table::Backbone;
+
+/// A small deterministic generator (xorshift64*), uniform in [0, 1).
+struct Rng(u64);
+
+impl Rng {
+    fn uniform(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        (self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in [−a, a).
+    fn sym(&mut self, a: f64) -> f64 {
+        a * (2.0 * self.uniform() - 1.0)
+    }
+}
+
+/// The table family (3 bilinear cases at 0, 250, 500 kN) and a family of four progressive
+/// backbones with different breakpoints (many sliders, some stiff in one case only).
+fn laws() -> Vec<TensionFamilyLaw> {
+    let table = table_with_family();
+    let fam = &table.tension_families()[0];
+    let a = TensionFamilyLaw::from_table_family(&table, fam).unwrap();
+    let cases: Vec<(f64, Backbone)> = (0..4)
+        .map(|c| {
+            let s = 1.0 + 0.3 * c as f64;
+            let k: Vec<f64> = [0.0, 0.6e-3, 1.0e-3, 1.3e-3, 1.7e-3, 2.2e-3, 3.0e-3]
+                .iter()
+                .map(|&x| x * (0.8 + 0.15 * c as f64))
+                .collect();
+            let slopes = [2.5e6, 1.8e6, 1.1e6, 6.0e5, 2.5e5, 1.0e5].map(|x| x * s);
+            (-1.0e5 + 2.0e5 * c as f64, backbone_from_slopes(&k, &slopes))
+        })
+        .collect();
+    let b = TensionFamilyLaw::from_cases(cases.iter().map(|(t, b)| (*t, b))).unwrap();
+    vec![a, b]
+}
+
+/// Tensions inside, outside, at and next to the tabulated ones, in the rounded ends of the
+/// weight, NaN, and random ones over the range.
+fn tensions(law: &TensionFamilyLaw, rng: &mut Rng) -> Vec<f64> {
+    let t = law.tensions_n();
+    let (first, last) = (t[0], t[t.len() - 1]);
+    let mut out = vec![first - 1.0e5, last + 1.0e5, f64::NAN, f64::INFINITY];
+    for w in t.windows(2) {
+        let d = w[1] - w[0];
+        out.extend([w[0], w[0] + 0.03 * d, w[0] + 0.5 * d, w[1] - 0.04 * d]);
+        out.extend([w[0] + 1e-9 * d, w[1] - 1e-9 * d]);
+    }
+    out.push(last);
+    out.extend((0..20).map(|_| first + (last - first) * (1.2 * rng.uniform() - 0.1)));
+    out
+}
+
+fn bits2(x: [f64; 2]) -> [u64; 2] {
+    x.map(f64::to_bits)
+}
+
+fn state_bits(s: &IwanState) -> Vec<[u64; 2]> {
+    s.plastic_curvature_per_m
+        .iter()
+        .map(|&p| bits2(p))
+        .collect()
+}
+
+fn energy_bits(e: &EnergyTensionDerivatives) -> [u64; 4] {
+    [
+        e.dpsi_dt.to_bits(),
+        e.d2psi_dt2.to_bits(),
+        e.d2psi_dt_dkappa[0].to_bits(),
+        e.d2psi_dt_dkappa[1].to_bits(),
+    ]
+}
+
+/// One comparison: the separate calls, then the fused one with and without the tangent, from
+/// the same committed state into fresh trial states. Returns (slipping, stuck) slider counts.
+fn compare(law: &TensionFamilyLaw, committed: &IwanState, kappa: [f64; 2], t: f64) -> [usize; 2] {
+    let mut trial = IwanState::default();
+    let r = law.respond(committed, kappa, t, &mut trial);
+    let dm = law.moment_tension_derivative(&trial, kappa, t);
+    let e = law.energy_tension_derivative(committed, &trial, kappa, t);
+    for with_tangent in [true, false] {
+        let mut fused_trial = law.initial_state();
+        let f = law.respond_with_tension_terms(committed, kappa, t, &mut fused_trial, with_tangent);
+        let at = format!("T={t} κ={kappa:?} tangent={with_tangent}");
+        assert_eq!(state_bits(&fused_trial), state_bits(&trial), "{at}");
+        assert_eq!(bits2(f.bending.moment_nm), bits2(r.moment_nm), "{at}");
+        assert_eq!(energy_bits(&f.energy), energy_bits(&e), "{at}");
+        if with_tangent {
+            for a in 0..2 {
+                assert_eq!(
+                    bits2(f.bending.tangent_nm2[a]),
+                    bits2(r.tangent_nm2[a]),
+                    "{at}"
+                );
+            }
+            assert_eq!(bits2(f.moment_tension), bits2(dm), "{at}");
+        }
+    }
+    let slipping = committed
+        .plastic_curvature_per_m
+        .iter()
+        .zip(&trial.plastic_curvature_per_m)
+        .filter(|(c, p)| c != p)
+        .count();
+    [slipping, law.element_count() - slipping]
+}
+
+#[test]
+fn fused_call_equals_the_three_separate_calls_bit_for_bit() {
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    let mut counts = [0usize; 2];
+    for law in laws() {
+        let kmax = 2.0 * law.slip_curvatures_per_m().last().unwrap();
+        let ts = tensions(&law, &mut rng);
+        // Random admissible histories: a random walk, committed at random tensions.
+        let mut state = law.initial_state();
+        let mut scratch = law.initial_state();
+        for step in 0..400 {
+            let t = ts[step % ts.len()];
+            let kappa = [rng.sym(kmax), rng.sym(kmax)];
+            let c = compare(&law, &state, kappa, t);
+            counts[0] += c[0];
+            counts[1] += c[1];
+            // Small steps from the committed curvature too (mostly stuck sliders).
+            let k_small = [kappa[0] + rng.sym(1e-5), kappa[1] + rng.sym(1e-5)];
+            compare(&law, &state, k_small, t);
+            if t.is_finite() {
+                law.respond(&state, kappa, t, &mut scratch);
+                std::mem::swap(&mut state, &mut scratch);
+                // Back at the same curvature: every slider sticks.
+                compare(&law, &state, kappa, t);
+            }
+        }
+        // Arbitrary (not necessarily admissible) states.
+        for _ in 0..200 {
+            let mut s = law.initial_state();
+            for p in &mut s.plastic_curvature_per_m {
+                *p = [rng.sym(kmax), rng.sym(kmax)];
+            }
+            let t = ts[(rng.uniform() * ts.len() as f64) as usize];
+            compare(&law, &s, [rng.sym(kmax), rng.sym(kmax)], t);
+        }
+    }
+    assert!(
+        counts[0] > 100 && counts[1] > 100,
+        "slipping/stuck {counts:?}"
+    );
+}
