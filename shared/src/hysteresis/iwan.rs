@@ -55,6 +55,8 @@ pub(crate) struct ElementReturn {
     pub elastic: [f64; 2],
     /// ∂e_j/∂κ: I when sticking, (κ_j/|e_trial|)·(I − n nᵀ) when slipping.
     pub tangent: [[f64; 2]; 2],
+    /// Whether the element sticks (|e_trial| ≤ κ_j: `plastic` is `old`, `tangent` is I).
+    pub stuck: bool,
 }
 
 /// Radial return of one element with slip curvature `slip` (> 0) from plastic curvature
@@ -69,6 +71,7 @@ pub(crate) fn element_return(kappa: [f64; 2], old: [f64; 2], slip: f64) -> Eleme
             plastic: old,
             elastic: e,
             tangent: [[1.0, 0.0], [0.0, 1.0]],
+            stuck: true,
         };
     }
     let n = [e[0] / r, e[1] / r];
@@ -80,6 +83,7 @@ pub(crate) fn element_return(kappa: [f64; 2], old: [f64; 2], slip: f64) -> Eleme
             [s * (1.0 - n[0] * n[0]), -s * n[0] * n[1]],
             [-s * n[1] * n[0], s * (1.0 - n[1] * n[1])],
         ],
+        stuck: false,
     }
 }
 

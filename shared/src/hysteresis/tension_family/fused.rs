@@ -50,9 +50,11 @@ impl TensionSums {
 
     /// Slider j's share, with `dk` = Δk_j, `old` its committed and `p` its trial plastic
     /// curvature: ½·Δk_j·|e|² with e = κ − κp_j, Δk_j·e when it sticks (`old == p`, the
-    /// test of the separate call), (Δk_j·dw/dT)·e into ∂M/∂T when `DM_DT`.
+    /// test of the separate call), (Δk_j·dw/dT)·e into ∂M/∂T when `DM_DT`. `STUCK`: the
+    /// caller knows that `p` is a copy of `old` from a return with |κ − κp_j| ≤ κ_j, hence
+    /// not NaN, so the test is true without being made.
     #[inline(always)]
-    fn add<const DM_DT: bool>(
+    fn add<const DM_DT: bool, const STUCK: bool>(
         &mut self,
         dk: f64,
         dw: f64,
@@ -62,7 +64,7 @@ impl TensionSums {
     ) {
         let e = [curvature[0] - p[0], curvature[1] - p[1]];
         self.delta_psi += 0.5 * dk * (e[0] * e[0] + e[1] * e[1]);
-        let slipping = (old[0] != p[0]) | (old[1] != p[1]);
+        let slipping = !STUCK && ((old[0] != p[0]) | (old[1] != p[1]));
         if !slipping {
             self.grad[0] += dk * e[0];
             self.grad[1] += dk * e[1];
@@ -160,16 +162,29 @@ impl TensionFamilyLaw {
             .iter()
             .zip(trial.plastic_curvature_per_m.iter_mut());
         for ((&slip_j, (old, new)), (&l, &h)) in slip.iter().zip(pairs).zip(lo.iter().zip(hi)) {
+            let kj = b.mix(l, h);
             let r = element_return(curvature, *old, slip_j);
             *new = r.plastic;
-            let kj = b.mix(l, h);
-            m[0] += kj * r.elastic[0];
-            m[1] += kj * r.elastic[1];
-            if TANGENT {
-                add_scaled(&mut t, kj, &r.tangent);
-            }
-            if COUPLED {
-                sums.add::<TANGENT>(h - l, dw, curvature, old, &r.plastic);
+            // The same accumulation on both branches of the return, so that the stuck one
+            // (most sliders at most points) is compiled without the slip test.
+            let mut accumulate = |stuck: bool| {
+                m[0] += kj * r.elastic[0];
+                m[1] += kj * r.elastic[1];
+                if TANGENT {
+                    add_scaled(&mut t, kj, &r.tangent);
+                }
+                if COUPLED {
+                    if stuck {
+                        sums.add::<TANGENT, true>(h - l, dw, curvature, old, &r.plastic);
+                    } else {
+                        sums.add::<TANGENT, false>(h - l, dw, curvature, old, &r.plastic);
+                    }
+                }
+            };
+            if r.stuck {
+                accumulate(true);
+            } else {
+                accumulate(false);
             }
         }
         let bending = BendingResponse {
