@@ -30,6 +30,12 @@ use crate::input::NewtonSettings;
 use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
 use serde::Serialize;
 
+mod criteria;
+mod measure;
+
+use criteria::{corrections_within_tolerance, error_estimate, trial_want};
+use measure::{correction_maxima, floor_ratio, ratio_to_floor, Merit};
+
 /// What Newton iterates on.
 pub trait NewtonSystem {
     /// The residual at `config` into `out` and, when `want` is [`Want::Tangent`], its
@@ -194,100 +200,6 @@ impl NewtonFailure {
     }
 }
 
-/// Largest residual components (force, moment) over the free DOFs (`[0]`, a non-finite
-/// component counting as infinite) and over the held DOFs (`[1]`, the support reactions),
-/// in one pass.
-fn residual_maxima(r: &[f64], constrained: &[bool]) -> [(f64, f64); 2] {
-    // Lane-wise maxima over the nodes (the order of a maximum does not matter), each DOF
-    // into the free or the held lanes (the other gets 0, which changes no maximum ≥ 0).
-    let mut free = [0.0f64; DOF_PER_NODE];
-    let mut held = [0.0f64; DOF_PER_NODE];
-    let mut add = |k: usize, v: f64, c: bool| {
-        let a = if v.is_finite() {
-            v.abs()
-        } else {
-            f64::INFINITY
-        };
-        free[k] = free[k].max(if c { 0.0 } else { a });
-        held[k] = held[k].max(if c { a } else { 0.0 });
-    };
-    for_each_dof(r, constrained, &mut add);
-    let split = |m: [f64; DOF_PER_NODE]| (m[0].max(m[1]).max(m[2]), m[3].max(m[4]).max(m[5]));
-    [split(free), split(held)]
-}
-
-/// The out-of-balance tolerances (force N, moment N·m) of the current assembly: with an
-/// absolute override `tolerance + relative × element force scale` (the criterion before
-/// the scale-aware default); by default `relative × F` with the load scale
-/// `F = max(applied loads, support reactions, largest element nodal force)` and
-/// `relative × max(F·l̄, largest element moment)` for moments (l̄ the mean element length:
-/// a force error f over an element does work like a moment error f·l̄). `reactions`: the
-/// largest support reaction components ([`residual_maxima`]).
-fn tolerances(
-    s: &NewtonSettings,
-    a: &Assembly,
-    (rf, rm): (f64, f64),
-    load: LoadScale,
-) -> (f64, f64) {
-    let scale_f = load.force_n.max(rf).max(a.force_scale_n);
-    let scale_m = (scale_f * load.length_m).max(rm).max(a.moment_scale_nm);
-    let tf = match s.force_tolerance_n {
-        Some(t) => t + s.relative_tolerance * a.force_scale_n,
-        None => s.relative_tolerance * scale_f,
-    };
-    let tm = match s.moment_tolerance_nm {
-        Some(t) => t + s.relative_tolerance * a.moment_scale_nm,
-        None => s.relative_tolerance * scale_m,
-    };
-    (tf, tm)
-}
-
-/// What the iterations read of one assembly: the largest free out-of-balance (force N,
-/// moment N·m), its tolerances and the scaled residual norm, from one pass for the maxima
-/// and one for the norm.
-#[derive(Debug, Clone, Copy)]
-struct Measure {
-    residual: (f64, f64),
-    tolerance: (f64, f64),
-    merit: f64,
-}
-
-impl Measure {
-    fn of(a: &Assembly, constrained: &[bool], s: &NewtonSettings, load: LoadScale) -> Self {
-        let [free, held] = residual_maxima(&a.residual, constrained);
-        let tolerance = tolerances(s, a, held, load);
-        Measure {
-            residual: free,
-            tolerance,
-            merit: scaled_norm(&a.residual, constrained, tolerance),
-        }
-    }
-}
-
-/// Largest ratio over the free DOFs of the out-of-balance to its tolerance raised to the
-/// round-off floor: ≤ 1 means every DOF is within tolerance or at its floor.
-fn floor_ratio(r: &[f64], floor: &[f64], constrained: &[bool], tf: f64, tm: f64) -> f64 {
-    let mut worst = 0.0f64;
-    for (i, ((&v, &f), &c)) in r.iter().zip(floor).zip(constrained).enumerate() {
-        if !c {
-            let t = if i % 6 < 3 { tf } else { tm };
-            worst = worst.max(v.abs() / t.max(FLOOR_FACTOR * f));
-        }
-    }
-    worst
-}
-
-/// Largest ratio over the free DOFs of the out-of-balance to its round-off floor.
-fn ratio_to_floor(r: &[f64], floor: &[f64], constrained: &[bool]) -> f64 {
-    r.iter()
-        .zip(floor)
-        .zip(constrained)
-        .filter(|(_, &c)| !c)
-        .fold(0.0f64, |m, ((v, f), _)| {
-            m.max(v.abs() / f.max(f64::MIN_POSITIVE))
-        })
-}
-
 /// The correction `K₀·δ = −r` of a **chord step** into `delta` (zero at held DOFs), with
 /// the system's kept factorisation of the last tangent `K₀`: taken (once in a row) after an
 /// iterate whose corrections met their tolerances was evaluated without its tangent and
@@ -309,44 +221,6 @@ fn chord_correction<S: NewtonSystem>(
         .kept_factorisation()
         .expect("chord steps only for systems that keep their factorisation")
         .solve_in_place(delta)
-}
-
-/// The scaled residual norm of the line search, `√Σ (r_i / tol_i)²` over the free DOFs, with
-/// the tolerances `(tf, tm)` of forces and moments (infinite when the sum overflows).
-fn scaled_norm(r: &[f64], constrained: &[bool], (tf, tm): (f64, f64)) -> f64 {
-    let (tf, tm) = (tf.max(1e-30), tm.max(1e-30));
-    let t = [tf, tf, tf, tm, tm, tm];
-    let mut sum = 0.0;
-    // In DOF order (a sum's order matters); a held DOF adds 0 (sum ≥ 0 is unchanged).
-    let mut add = |k: usize, v: f64, c: bool| {
-        let term = (v / t[k]).powi(2);
-        sum += if c { 0.0 } else { term };
-    };
-    for_each_dof(r, constrained, &mut add);
-    if sum.is_finite() {
-        sum.sqrt()
-    } else {
-        f64::INFINITY
-    }
-}
-
-/// Calls `f(k, rᵢ, heldᵢ)` for every DOF i in order, k = i mod 6 its component (node by
-/// node: no division per DOF).
-#[inline(always)]
-fn for_each_dof(r: &[f64], constrained: &[bool], f: &mut impl FnMut(usize, f64, bool)) {
-    let (rn, cn) = (
-        r.chunks_exact(DOF_PER_NODE),
-        constrained.chunks_exact(DOF_PER_NODE),
-    );
-    let (rr, cr) = (rn.remainder(), cn.remainder());
-    for (node, c) in rn.zip(cn) {
-        for k in 0..DOF_PER_NODE {
-            f(k, node[k], c[k]);
-        }
-    }
-    for (k, (&v, &c)) in rr.iter().zip(cr).enumerate() {
-        f(k, v, c);
-    }
 }
 
 /// `dst = src` without reallocating (the derived `Clone::clone_from` of [`Configuration`]
@@ -535,52 +409,6 @@ fn solve_with<S: NewtonSystem>(
     Err(exhausted(settings, (fr, mr), initial_fr))
 }
 
-/// What the evaluation after the full correction `delta` must compute: the residual alone
-/// when the correction already meets the displacement and rotation tolerances, so that the
-/// iterate ends the iterations if its residual is within tolerance (its tangent would never
-/// be used); else the residual and the tangent. (A line search that shortens the step
-/// evaluates its final iterate in full; a residual-only iterate that does not converge is
-/// completed with its tangent, [`solve`].)
-fn trial_want(error: (f64, f64), settings: &NewtonSettings) -> Want {
-    if corrections_within_tolerance(error, settings) {
-        Want::Residual
-    } else {
-        Want::Tangent
-    }
-}
-
-/// The largest contraction rate Θ of the corrections at which the iterate's error is
-/// estimated from it (beyond, the correction itself stands for the error).
-const CONTRACTION_FOR_ESTIMATE: f64 = 0.5;
-
-/// The estimated error `(m, rad)` of the iterate reached by a correction of largest
-/// components `correction`, after one of `previous`: with the contraction Θ = |δₖ|/|δₖ₋₁|
-/// of each part, ‖xₖ − x*‖ ≤ Θ/(1 − Θ)·|δₖ| for a contraction of rate Θ (the a posteriori
-/// estimate of Newton-type iterations, Deuflhard 2004, *Newton Methods for Nonlinear
-/// Problems*, §2.1.2; under quadratic convergence the true error is smaller still). When Θ
-/// is not below [`CONTRACTION_FOR_ESTIMATE`], or on the first iteration, the correction
-/// itself: the estimate is never larger than the correction.
-fn error_estimate(correction: (f64, f64), previous: Option<(f64, f64)>) -> (f64, f64) {
-    let Some((pu, pw)) = previous else {
-        return correction;
-    };
-    let part = |d: f64, p: f64| {
-        let theta = d / p;
-        if p > 0.0 && theta < CONTRACTION_FOR_ESTIMATE {
-            d * theta / (1.0 - theta)
-        } else {
-            d
-        }
-    };
-    (part(correction.0, pu), part(correction.1, pw))
-}
-
-/// The largest displacement and rotation corrections (or errors) `(du, dw)` (m, rad) within
-/// their tolerances.
-fn corrections_within_tolerance((du, dw): (f64, f64), settings: &NewtonSettings) -> bool {
-    du <= settings.displacement_tolerance_m && dw <= settings.rotation_tolerance_rad
-}
-
 /// Diagnostics (`-vv`): whether a residual-only evaluation ended the iterations or its
 /// tangent had to be computed.
 fn log_residual_only(iteration: u32, converged: bool, chord_step: bool) {
@@ -611,25 +439,6 @@ fn correction<S: NewtonSystem>(
         }
     }
     system.solve_linear(&mut work.tangent, delta)
-}
-
-/// The scaled residual norm of the line search: `√Σ (r_i / tol_i)²` over the free DOFs,
-/// with the tolerances of [`tolerances`] at that assembly.
-struct Merit<'s> {
-    constrained: &'s [bool],
-    settings: &'s NewtonSettings,
-    load: LoadScale,
-}
-
-impl Merit<'_> {
-    fn of(&self, a: &Assembly) -> f64 {
-        self.measure(a).merit
-    }
-
-    /// The maxima, tolerances and merit of `a`.
-    fn measure(&self, a: &Assembly) -> Measure {
-        Measure::of(a, self.constrained, self.settings, self.load)
-    }
 }
 
 /// Safeguard line search: the plain Newton step of a beam routinely raises the
@@ -832,52 +641,5 @@ impl StallWatch {
             }
         }
         self.count >= STALL_ITERATIONS
-    }
-}
-
-/// Largest translation and rotation of the correction `alpha·delta`.
-fn correction_maxima(delta: &[f64], alpha: f64) -> (f64, f64) {
-    // Lane-wise over the nodes (the order of a maximum does not matter).
-    let mut lanes = [0.0f64; DOF_PER_NODE];
-    let nodes = delta.chunks_exact(DOF_PER_NODE);
-    for (k, d) in nodes.remainder().iter().enumerate() {
-        lanes[k] = lanes[k].max((alpha * d).abs());
-    }
-    for node in nodes {
-        for k in 0..DOF_PER_NODE {
-            lanes[k] = lanes[k].max((alpha * node[k]).abs());
-        }
-    }
-    (
-        lanes[0].max(lanes[1]).max(lanes[2]),
-        lanes[3].max(lanes[4]).max(lanes[5]),
-    )
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The error estimate: the correction itself on the first iteration, at a slow
-    /// contraction (Θ ≥ ½) and after a zero correction; Θ/(1 − Θ)·|δ| when contracting
-    /// fast, each part on its own; never above the correction.
-    #[test]
-    fn error_estimate_is_the_contraction_bound_and_never_above_the_correction() {
-        assert_eq!(error_estimate((2e-5, 3e-6), None), (2e-5, 3e-6));
-        let (u, w) = error_estimate((2e-5, 3e-6), Some((2e-3, 4e-6)));
-        let theta = 2e-5 / 2e-3;
-        assert!((u - 2e-5 * theta / (1.0 - theta)).abs() <= 1e-22, "{u}");
-        assert_eq!(w, 3e-6, "Θ = 0.75: the correction");
-        assert_eq!(
-            error_estimate((1e-6, 1e-6), Some((0.0, 2e-6))),
-            (1e-6, 1e-6 * 1.0)
-        );
-        let mut x = 0.37_f64;
-        for _ in 0..1000 {
-            x = (x * 3.7).fract();
-            let (d, p) = (x * 1e-3, (x * 7.3).fract() * 1e-3);
-            let (e, _) = error_estimate((d, 0.0), Some((p, 0.0)));
-            assert!(e <= d && e >= 0.0, "{d} {p} {e}");
-        }
     }
 }

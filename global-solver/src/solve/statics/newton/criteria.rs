@@ -1,0 +1,81 @@
+//! Newton's displacement and rotation criteria: the iterate's estimated error against the
+//! tolerances, and what the evaluation after a correction must compute.
+
+use super::{NewtonSettings, Want};
+
+/// What the evaluation after the full correction `delta` must compute: the residual alone
+/// when the correction already meets the displacement and rotation tolerances, so that the
+/// iterate ends the iterations if its residual is within tolerance (its tangent would never
+/// be used); else the residual and the tangent. (A line search that shortens the step
+/// evaluates its final iterate in full; a residual-only iterate that does not converge is
+/// completed with its tangent, [`solve`].)
+pub(super) fn trial_want(error: (f64, f64), settings: &NewtonSettings) -> Want {
+    if corrections_within_tolerance(error, settings) {
+        Want::Residual
+    } else {
+        Want::Tangent
+    }
+}
+
+/// The largest contraction rate Θ of the corrections at which the iterate's error is
+/// estimated from it (beyond, the correction itself stands for the error).
+pub(super) const CONTRACTION_FOR_ESTIMATE: f64 = 0.5;
+
+/// The estimated error `(m, rad)` of the iterate reached by a correction of largest
+/// components `correction`, after one of `previous`: with the contraction Θ = |δₖ|/|δₖ₋₁|
+/// of each part, ‖xₖ − x*‖ ≤ Θ/(1 − Θ)·|δₖ| for a contraction of rate Θ (the a posteriori
+/// estimate of Newton-type iterations, Deuflhard 2004, *Newton Methods for Nonlinear
+/// Problems*, §2.1.2; under quadratic convergence the true error is smaller still). When Θ
+/// is not below [`CONTRACTION_FOR_ESTIMATE`], or on the first iteration, the correction
+/// itself: the estimate is never larger than the correction.
+pub(super) fn error_estimate(correction: (f64, f64), previous: Option<(f64, f64)>) -> (f64, f64) {
+    let Some((pu, pw)) = previous else {
+        return correction;
+    };
+    let part = |d: f64, p: f64| {
+        let theta = d / p;
+        if p > 0.0 && theta < CONTRACTION_FOR_ESTIMATE {
+            d * theta / (1.0 - theta)
+        } else {
+            d
+        }
+    };
+    (part(correction.0, pu), part(correction.1, pw))
+}
+
+/// The largest displacement and rotation corrections (or errors) `(du, dw)` (m, rad) within
+/// their tolerances.
+pub(super) fn corrections_within_tolerance(
+    (du, dw): (f64, f64),
+    settings: &NewtonSettings,
+) -> bool {
+    du <= settings.displacement_tolerance_m && dw <= settings.rotation_tolerance_rad
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The error estimate: the correction itself on the first iteration, at a slow
+    /// contraction (Θ ≥ ½) and after a zero correction; Θ/(1 − Θ)·|δ| when contracting
+    /// fast, each part on its own; never above the correction.
+    #[test]
+    fn error_estimate_is_the_contraction_bound_and_never_above_the_correction() {
+        assert_eq!(error_estimate((2e-5, 3e-6), None), (2e-5, 3e-6));
+        let (u, w) = error_estimate((2e-5, 3e-6), Some((2e-3, 4e-6)));
+        let theta = 2e-5 / 2e-3;
+        assert!((u - 2e-5 * theta / (1.0 - theta)).abs() <= 1e-22, "{u}");
+        assert_eq!(w, 3e-6, "Θ = 0.75: the correction");
+        assert_eq!(
+            error_estimate((1e-6, 1e-6), Some((0.0, 2e-6))),
+            (1e-6, 1e-6 * 1.0)
+        );
+        let mut x = 0.37_f64;
+        for _ in 0..1000 {
+            x = (x * 3.7).fract();
+            let (d, p) = (x * 1e-3, (x * 7.3).fract() * 1e-3);
+            let (e, _) = error_estimate((d, 0.0), Some((p, 0.0)));
+            assert!(e <= d && e >= 0.0, "{d} {p} {e}");
+        }
+    }
+}
