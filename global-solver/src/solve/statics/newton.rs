@@ -214,9 +214,7 @@ fn chord_correction<S: NewtonSystem>(
     constrained: &[bool],
     delta: &mut [f64],
 ) -> Result<(), SingularMatrix> {
-    for (i, &c) in constrained.iter().enumerate() {
-        delta[i] = if c { 0.0 } else { -work.residual[i] };
-    }
+    negated_residual(work, constrained, delta);
     system
         .kept_factorisation()
         .expect("chord steps only for systems that keep their factorisation")
@@ -318,10 +316,8 @@ fn solve_with<S: NewtonSystem>(
         copy_configuration(start, config);
         let m0 = measure.merit;
         config.apply(delta, 1.0);
-        let want = trial_want(
-            error_estimate(correction_maxima(delta, 1.0), previous),
-            settings,
-        );
+        let full_step = correction_maxima(delta, 1.0);
+        let want = trial_want(error_estimate(full_step, previous), settings);
         if want == Want::Tangent {
             // Not at an iterate that may end the iterations: its correction must not add
             // to the error the tolerances bound.
@@ -361,13 +357,19 @@ fn solve_with<S: NewtonSystem>(
                 force_residual_n: fr,
             });
         }
+        // The step taken (1·δ exactly: the full step's maxima).
+        let taken = if alpha == 1.0 {
+            full_step
+        } else {
+            correction_maxima(delta, alpha)
+        };
         let it = Iterate {
             iteration,
             alpha,
             residual: (fr, mr),
             tolerance: measure.tolerance,
-            correction: correction_maxima(delta, alpha),
-            error: error_estimate(correction_maxima(delta, alpha), previous),
+            correction: taken,
+            error: error_estimate(taken, previous),
         };
         previous = Some(it.correction);
         it.log();
@@ -432,13 +434,18 @@ fn correction<S: NewtonSystem>(
     constrained: &[bool],
     delta: &mut [f64],
 ) -> Result<(), SingularMatrix> {
-    for (i, &c) in constrained.iter().enumerate() {
-        delta[i] = if c { 0.0 } else { -work.residual[i] };
-        if c {
-            work.tangent.set_identity_row(i);
-        }
+    negated_residual(work, constrained, delta);
+    for (i, _) in constrained.iter().enumerate().filter(|(_, &c)| c) {
+        work.tangent.set_identity_row(i);
     }
     system.solve_linear(&mut work.tangent, delta)
+}
+
+/// The right-hand side `−r` of a correction into `delta`, zero at the held DOFs.
+fn negated_residual(work: &Assembly, constrained: &[bool], delta: &mut [f64]) {
+    for ((d, &r), &c) in delta.iter_mut().zip(&work.residual).zip(constrained) {
+        *d = if c { 0.0 } else { -r };
+    }
 }
 
 /// Safeguard line search: the plain Newton step of a beam routinely raises the

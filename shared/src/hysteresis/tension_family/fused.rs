@@ -8,7 +8,7 @@
 //! locates the bracket (with the weight's derivatives) once and walks the sliders once. Every
 //! accumulator (the moment, the tangent, ΔΨ, its curvature gradient, ∂M/∂T) receives the
 //! same terms, computed by the same operations, in the same element order as in the separate
-//! calls, so the results are the same bit for bit (`tension_family_tests` checks it).
+//! calls, so the results are the same bit for bit (`tension_family_fused_tests` checks it).
 
 use super::{EnergyTensionDerivatives, TensionBracket, TensionFamilyLaw};
 use crate::hysteresis::iwan::{add_scaled, element_return, IwanState};

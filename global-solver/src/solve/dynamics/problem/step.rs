@@ -178,27 +178,23 @@ impl DynamicProblem<'_> {
     /// force, which the next iteration would have to undo; this removes it before the
     /// iterate is evaluated. Rotations are left as the step put them.
     fn correct_step_chord_lengths(&mut self, start: &Configuration, config: &mut Configuration) {
-        let mut w = std::mem::take(&mut self.work.chords);
+        let w = &mut self.work.chords;
         if w.elements.is_empty() {
-            self.work.chords = w;
             return;
         }
-        let mut target = std::mem::take(&mut w.step_target_m);
         chord_projection::linearised_lengths(
             &w.elements,
             &start.positions,
             &config.positions,
-            &mut target,
+            &mut w.step_target_m,
         );
         let chords = chord_projection::Chords {
             elements: &w.elements,
-            target_m: &target,
+            target_m: &w.step_target_m,
             compliance_m_per_n: &w.compliance_m_per_n,
             inverse_mass: &w.inverse_mass,
         };
         chord_projection::project(&mut config.positions, &chords, &mut w.scratch);
-        w.step_target_m = target;
-        self.work.chords = w;
     }
 
     /// The converged end-of-step state (call after Newton converged at `config`; commits
@@ -294,14 +290,14 @@ impl DynamicProblem<'_> {
 }
 
 impl NewtonSystem for DynamicProblem<'_> {
-    /// The step's residual (module documentation of the parent) and, as `want` asks, its
-    /// iteration matrix `K + c_d·C + c_m·M`.
     fn correct_step(&mut self, start: &Configuration, config: &mut Configuration) {
         if self.step_correction {
             self.correct_step_chord_lengths(start, config);
         }
     }
 
+    /// The step's residual (module documentation of the parent) and, as `want` asks, its
+    /// iteration matrix `K + c_d·C + c_m·M`.
     fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
         self.kinematics(config);
         let c = self.coefficients;
