@@ -58,6 +58,7 @@ pub struct ElementResponse {
 }
 
 /// The co-rotational element frame and local deformations.
+#[derive(Debug, Clone, Copy)]
 struct Kinematics {
     ln: f64,
     rr: Matrix3<f64>,
@@ -210,7 +211,12 @@ pub(crate) fn element_response_with(
     extra: Option<&LocalForce>,
     r: &mut ElementResponse,
 ) {
-    let frame = CorotatedFrame::new(nodes);
+    // The extra force's frame is this element's at the same nodes (a function of the
+    // nodes alone): reused, not rebuilt.
+    let frame = match extra {
+        Some(x) => x.frame,
+        None => CorotatedFrame::new(nodes),
+    };
     let dl = frame.deformations(props.length_m);
     r.local = local_response_for(props, &dl, committed, trial, want);
     r.frame = frame.kin.rr;
@@ -238,8 +244,12 @@ pub(crate) fn element_response_with(
 /// A force acting on an element's local deformations `[ū, θ̄₁, θ̄₂]` besides the elastic
 /// one (the stiffness-proportional damping), with its derivative with respect to them, and
 /// the global nodal force it makes on its own (to keep it apart in the bookkeeping).
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy)]
 pub(crate) struct LocalForce {
+    /// The element's co-rotated frame at the nodes of the evaluation, in which `force`
+    /// acts ([`CorotatedFrame::new`] of them): [`element_response_with`] transforms with it
+    /// instead of building the same frame again.
+    pub frame: CorotatedFrame,
     /// `[N, m₁, m₂]` (N, N·m).
     pub force: SVector<f64, 7>,
     /// Its derivative with respect to the local deformations (zero when only the residual
@@ -271,6 +281,7 @@ impl ElementResponse {
 /// global nodal variables to the 7 local deformations `[ū, θ̄₁, θ̄₂]`, and back from local
 /// forces (any local force: elastic, viscous) to global nodal forces with their consistent
 /// tangent, including the variation of the frame (Battini & Pacoste 2002, eq. 38–60).
+#[derive(Debug, Clone, Copy)]
 pub struct CorotatedFrame {
     kin: Kinematics,
 }

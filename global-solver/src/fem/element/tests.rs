@@ -158,13 +158,14 @@ fn tangent_matches_finite_difference_under_large_skew_bending() {
 }
 
 /// A viscous-like local force and tangent on the 7 local deformations (non-symmetric, every
-/// entry set), for the fused transformation checks.
-fn local_extra() -> LocalForce {
+/// entry set) in the frame of `nodes`, for the fused transformation checks.
+fn local_extra(nodes: &ElementNodes) -> LocalForce {
     let force = nalgebra::SVector::<f64, 7>::from_fn(|i, _| 1.0e3 * (i as f64 - 2.5));
     let tangent = nalgebra::SMatrix::<f64, 7, 7>::from_fn(|i, j| {
         1.0e4 * ((i + 1) as f64) / ((j + 2) as f64) + if i == j { 5.0e5 } else { 0.0 }
     });
     LocalForce {
+        frame: CorotatedFrame::new(nodes),
         force,
         tangent,
         global_force: Vector12::zeros(),
@@ -175,11 +176,11 @@ fn local_extra() -> LocalForce {
 /// keeps its own nodal force apart with it; residual-only evaluations use it).
 #[test]
 fn global_force_is_the_force_of_the_full_transformation() {
-    let x = local_extra();
     for n in [
         deformed(),
         rigid(Vector3::new(1.0, -2.0, 0.5), Vector3::new(0.4, 0.2, -0.3)),
     ] {
+        let x = local_extra(&n);
         let frame = CorotatedFrame::new(&n);
         let (f, _) = frame.global_force_and_tangent(&x.force, &x.tangent);
         let mut g = Vector12::zeros();
@@ -196,11 +197,11 @@ fn global_force_is_the_force_of_the_full_transformation() {
 /// for bit.
 #[test]
 fn extra_local_force_is_transformed_as_the_sum_of_both() {
-    let x = local_extra();
     for n in [
         deformed(),
         rigid(Vector3::zeros(), Vector3::new(0.4, 0.2, -0.3)),
     ] {
+        let x = local_extra(&n);
         let elastic = respond(&n);
         let (fx, kx) = CorotatedFrame::new(&n).global_force_and_tangent(&x.force, &x.tangent);
         let fused_for = |want: Want| {

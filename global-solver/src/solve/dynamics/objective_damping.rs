@@ -195,6 +195,7 @@ impl ObjectiveDamping {
             frame.write_global_force(&fv, &mut global_force);
             add_force(line, e, &global_force, &mut self.trial_force);
             out.push(LocalForce {
+                frame,
                 force: fv,
                 tangent: if want.tangent() {
                     cl * c_d
@@ -221,8 +222,7 @@ impl ObjectiveDamping {
         let mut local = Vec::with_capacity(line.elements.len());
         self.local_forces(line, config, (c, dt), Want::Tangent, &mut local);
         for (e, x) in local.iter().enumerate() {
-            let (force, tangent) =
-                element_frame(line, config, e).global_force_and_tangent(&x.force, &x.tangent);
+            let (force, tangent) = x.frame.global_force_and_tangent(&x.force, &x.tangent);
             add_force(line, e, &force, &mut out.residual);
             add_tangent(line, e, &tangent, &mut out.tangent);
         }
