@@ -32,3 +32,32 @@ pub(crate) fn deformed_catenary(elements: usize, amplitude: f64) -> (LineModel, 
     config.apply(&delta, 1.0);
     (line, config)
 }
+
+/// A 1 500 m catenary of `elements` elements (linear bending, pinned ends) from end A near
+/// the seabed of 1 200 m of water (`shape`: the `environment.seabed.shape` of the model) to
+/// end B 20 m below the surface, at its start shape (partly below the seabed where it sags).
+pub(crate) fn seabed_catenary(
+    elements: usize,
+    shape: serde_json::Value,
+) -> (LineModel, Configuration) {
+    let l = 1500.0;
+    let model: crate::input::Model = serde_json::from_value(serde_json::json!({
+        "environment": {"water_depth_m": 1200.0,
+            "seabed": {"shape": shape, "normal_stiffness_n_per_m3": 1e5}},
+        "line_types": [{"name": "7in", "mass_kg_per_m": 95.0, "outer_diameter_m": 0.26,
+            "inner_diameter_m": 0.1778, "contents_density_kg_per_m3": 800.0,
+            "ea_n": 7e8, "gj_nm2": 1e5, "bending": {"linear": {"ei_nm2": 2.5e4}}}],
+        "lines": [{"name": "catenary",
+            "end_a": {"position_m": [0.0, 0.0, -1199.0], "condition": "pinned"},
+            "end_b": {"position_m": [800.0, 0.0, -20.0], "condition": "pinned"},
+            "sections": [{"line_type": "7in", "length_m": l,
+                          "segment_length_m": l / elements as f64}],
+            "initial_shape": "catenary"}],
+        "stages": [{"name": "weight", "increments": 1}]
+    }))
+    .expect("model");
+    let analysis = crate::resolve(model, std::path::Path::new("")).expect("analysis");
+    let line = build_line_model(&analysis, 0);
+    let config = start_configuration(&line);
+    (line, config)
+}

@@ -65,12 +65,52 @@ impl<'a> ElementGap<'a> {
         self.seabed.surface.clearance(&self.shape.point(xi)).gap_m - self.offset_m - TOUCHING_GAP_M
     }
 
+    /// The element is certainly clear of a plane seabed by its bow: the gap of the chord is
+    /// linear between its ends, and the curve stays within the bow bound
+    /// `4/27·L·(|t₁ − e| + |t₂ − e|)` of the chord (|H₁₀|, |H₁₁| ≤ 4/27 and
+    /// x(ξ) − x₁ − ξ(x₂ − x₁) = L(H₁₀(t₁ − e) + H₁₁(t₂ − e)), see
+    /// [`crate::loads::seabed::hermite`]), so every gap sampled along it is positive and
+    /// [`Self::resting`] is empty.
+    fn clear_by_bow(&self) -> bool {
+        let h = &self.shape;
+        let bow = 4.0 / 27.0 * h.length_m * ((h.t[0] - h.chord).norm() + (h.t[1] - h.chord).norm());
+        self.seabed.surface.is_plane() && self.end_gap(0).min(self.end_gap(1)) > bow + ROUND_OFF_M
+    }
+
+    /// The gap at node `a` (0, 1) of the element: [`Self::gap`] at the node itself.
+    fn end_gap(&self, a: usize) -> f64 {
+        self.seabed.surface.clearance(&self.shape.x[a]).gap_m - self.offset_m - TOUCHING_GAP_M
+    }
+
     /// The resting (gap ≤ 0) sub-intervals of ξ ∈ [0, 1].
     fn resting(&self) -> Vec<(f64, f64)> {
         let mut v = Vec::new();
         penetrating_intervals(&|xi| self.gap(xi), &mut v);
         v
     }
+}
+
+/// Margin on the bounds of the gap for its round-off (the gaps of points some 10³ m from the
+/// origin are exact to ~10⁻¹² m), m.
+const ROUND_OFF_M: f64 = 1e-6;
+
+/// Bound of the distance between any Hermite curve on a chord of length L and the chord, per
+/// length: 4/27·(2 + 2) = 0.593 (unit tangents: |t_a − e| ≤ 2).
+const ANY_BOW_PER_LENGTH: f64 = 0.6;
+
+/// Element `e` of `line` at `config` is certainly clear of a plane seabed `seabed` whatever
+/// its nodal tangents: both ends clear by more than [`ANY_BOW_PER_LENGTH`]·L (the chord's gap
+/// is linear, the curve within 0.593·L of it), so [`ElementGap::resting`] is empty; one
+/// bounding test on the node positions, no shape built.
+fn clear_by_chord(line: &LineModel, seabed: &LineSeabed, config: &Configuration, e: usize) -> bool {
+    if !seabed.surface.is_plane() {
+        return false;
+    }
+    let [n1, n2] = line.mesh.elements[e].nodes;
+    let (x1, x2) = (&config.positions[n1], &config.positions[n2]);
+    let offset = seabed.load.offset_m(line.elements[e].contact_diameter_m) + TOUCHING_GAP_M;
+    let gap = |x: &Vector3<f64>| seabed.surface.clearance(x).gap_m - offset;
+    gap(x1).min(gap(x2)) > ANY_BOW_PER_LENGTH * (x2 - x1).norm() + ROUND_OFF_M
 }
 
 /// The point at ξ of element `e`.
@@ -118,6 +158,13 @@ pub(crate) fn contact_points(line: &LineModel, config: &Configuration) -> Vec<Co
 /// on the element's Hermite shape, as an arc length from end A, m. None without a seabed,
 /// when no point of the line touches it, or when both ends rest on it (no hang-off).
 pub fn touchdown_arc_length_m(line: &LineModel, config: &Configuration) -> Option<f64> {
+    touchdown_scan(line, config, true)
+}
+
+/// [`touchdown_arc_length_m`]; `skip_clear`: elements certainly clear of a plane seabed
+/// ([`clear_by_chord`], [`ElementGap::clear_by_bow`]) are passed over without sampling their
+/// gap (they have no resting interval: the same answer).
+fn touchdown_scan(line: &LineModel, config: &Configuration, skip_clear: bool) -> Option<f64> {
     let sb = line.seabed.as_ref()?;
     let n = line.mesh.elements.len();
     if n == 0 {
@@ -136,7 +183,13 @@ pub fn touchdown_arc_length_m(line: &LineModel, config: &Configuration) -> Optio
         Box::new(0..n)
     };
     for e in order {
+        if skip_clear && clear_by_chord(line, sb, config, e) {
+            continue;
+        }
         let g = ElementGap::new(line, sb, config, e);
+        if skip_clear && g.clear_by_bow() {
+            continue;
+        }
         let intervals = g.resting();
         let xi = if from_b {
             intervals.last().map(|iv| iv.1)
@@ -192,5 +245,49 @@ pub fn widen(range: &mut Option<TouchdownRange>, s: Option<f64>) {
             Some(r) => r.include(s),
             None => *range = Some(TouchdownRange::at(s)),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fem::test_models::seabed_catenary;
+
+    /// The scan that passes over the elements certainly clear of the seabed finds the touchdown
+    /// point of the full scan bit for bit, on flat, inclined and profile seabeds, with the line
+    /// lowered and raised by up to 3 m (touchdown at or near the element ends, and the bound
+    /// tests at their margins) and its nodes turned (curved Hermite shapes).
+    #[test]
+    fn skipping_clear_elements_finds_the_same_touchdown() {
+        let shapes = [
+            serde_json::json!({"kind": "flat"}),
+            serde_json::json!({"kind": "plane", "slope_direction_deg": 30.0, "slope_angle_deg": 3.0}),
+            serde_json::json!({"kind": "profile", "points_m": [[0.0, 1205.0], [300.0, 1195.0], [900.0, 1202.0]]}),
+        ];
+        let mut found = 0;
+        for shape in shapes {
+            let (line, start) = seabed_catenary(60, shape);
+            for k in 0..25 {
+                let mut config = start.clone();
+                let dz = -3.0 + 0.25 * k as f64;
+                let delta: Vec<f64> = (0..line.dof_count())
+                    .map(|i| match i % 6 {
+                        2 => dz,
+                        0 | 1 => 0.0,
+                        _ => 2e-3 * k as f64 * (0.37 * i as f64).sin(),
+                    })
+                    .collect();
+                config.apply(&delta, 1.0);
+                let fast = touchdown_scan(&line, &config, true);
+                let full = touchdown_scan(&line, &config, false);
+                assert_eq!(
+                    fast.map(f64::to_bits),
+                    full.map(f64::to_bits),
+                    "shift {dz} m"
+                );
+                found += usize::from(full.is_some());
+            }
+        }
+        assert!(found > 40, "the line touches down in most cases: {found}");
     }
 }
