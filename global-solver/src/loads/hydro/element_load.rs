@@ -31,7 +31,7 @@
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
 use super::chord_fluid::{ChordFluid, ChordSurface};
-use super::morison::{point_force, point_load, MorisonSection};
+use super::morison::{point_force, point_load, ChordProjector, MorisonSection};
 use crate::fem::evaluation::Want;
 
 /// Largest number of Gauss points per element.
@@ -284,7 +284,8 @@ pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
         return;
     };
     let t = d / length;
-    let p = Matrix3::identity() - t * t.transpose();
+    let projector = ChordProjector::new(section, &t);
+    let p = projector.normal_projector;
     let [xi0, xi1] = wet.xi;
     let span = xi1 - xi0;
     out.wet_interval = wet.xi;
@@ -312,7 +313,7 @@ pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
             }
             continue;
         }
-        let pl = point_load(section, &t, &u, &fl.acceleration_m_per_s2);
+        let pl = point_load(section, &projector, &u, &fl.acceleration_m_per_s2);
         let f = pl.force_n_per_m;
         for (a, n_a) in n.iter().enumerate() {
             let mut seg = out.force_n.fixed_rows_mut::<3>(3 * a);

@@ -154,54 +154,97 @@ pub struct PointLoad {
     pub d_force_d_fluid_acceleration: Matrix3<f64>,
 }
 
-/// Morison force per unit length on a line with unit tangent `tangent` in a relative velocity
-/// `relative_velocity` (fluid minus structure) and fluid acceleration `fluid_acceleration`,
-/// with its exact derivatives (see the module documentation for the terms).
-pub fn point_load(
+/// The parts of [`point_load`] that depend on the tangent alone, the same at every Gauss
+/// point of an element: the tangent t, the normal projector P = I − t·tᵀ and the fluid
+/// inertia's derivative ρ·A·(1 + Ca)·P.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct ChordProjector {
+    /// Unit tangent t.
+    pub(crate) tangent: Vector3<f64>,
+    /// P = I − t·tᵀ.
+    pub(crate) normal_projector: Matrix3<f64>,
+    /// ρ·A·(1 + Ca)·P, kg/m.
+    pub(crate) d_force_d_fluid_acceleration: Matrix3<f64>,
+}
+
+impl ChordProjector {
+    /// The projectors of a chord of section `section` along the unit tangent `tangent`.
+    pub(crate) fn new(section: &MorisonSection, tangent: &Vector3<f64>) -> Self {
+        let t = tangent;
+        let p = Matrix3::identity() - t * t.transpose();
+        ChordProjector {
+            tangent: *t,
+            normal_projector: p,
+            d_force_d_fluid_acceleration: section.fluid_inertia_per_m * p,
+        }
+    }
+}
+
+/// Morison force per unit length on a line along the tangent of `chord` (its projectors
+/// formed once per element) in a relative velocity `relative_velocity` (fluid minus
+/// structure) and fluid acceleration `fluid_acceleration`, with its exact derivatives (see
+/// the module documentation for the terms).
+pub(crate) fn point_load(
     section: &MorisonSection,
-    tangent: &Vector3<f64>,
+    chord: &ChordProjector,
     relative_velocity: &Vector3<f64>,
     fluid_acceleration: &Vector3<f64>,
 ) -> PointLoad {
+    let tangent = &chord.tangent;
     let t = tangent;
     let u = relative_velocity;
     let s = t.dot(u);
     let u_n = u - s * t;
     let un = u_n.norm();
-    let p = Matrix3::identity() - t * t.transpose();
+    let p = &chord.normal_projector;
     let cn = section.normal_drag_factor;
     let ca = section.axial_drag_factor;
     let mf = section.fluid_inertia_per_m;
     // ∂(|u_n|·u_n)/∂u_n = |u_n|·I + u_n·u_nᵀ/|u_n| (→ 0 as u_n → 0).
     let j_n = if un > 0.0 {
-        cn * (un * Matrix3::identity() + u_n * u_n.transpose() / un)
+        cn * scaled_identity_plus(un, &(u_n * u_n.transpose() / un))
     } else {
         Matrix3::zeros()
     };
     let ta = t.dot(fluid_acceleration);
     let mut d_u = j_n * p;
     // (0 − x, not −x: a unary minus on an nalgebra matrix is a slow element-wise loop.)
-    let mut d_t = Matrix3::zeros() - j_n * (s * Matrix3::identity() + t * u.transpose());
+    let mut d_t = Matrix3::zeros() - j_n * scaled_identity_plus(s, &(t * u.transpose()));
     // Axial drag (left out when its factor is zero: its terms are exact zeros then).
     if ca != 0.0 {
         d_u += 2.0 * ca * s.abs() * t * t.transpose();
-        d_t += ca * (2.0 * s.abs() * t * u.transpose() + s.abs() * s * Matrix3::identity());
+        d_t += ca * scaled_identity_plus(s.abs() * s, &(2.0 * s.abs() * t * u.transpose()));
     }
     // Fluid inertia (left out in a fluid at rest or in uniform motion: exact zeros then).
     if *fluid_acceleration != Vector3::zeros() {
-        d_t -= mf * (ta * Matrix3::identity() + t * fluid_acceleration.transpose());
+        d_t -= mf * scaled_identity_plus(ta, &(t * fluid_acceleration.transpose()));
     }
     PointLoad {
         force_n_per_m: point_force(section, tangent, relative_velocity, fluid_acceleration),
         d_force_d_relative_velocity: d_u,
         d_force_d_tangent: d_t,
-        d_force_d_fluid_acceleration: mf * p,
+        d_force_d_fluid_acceleration: chord.d_force_d_fluid_acceleration,
     }
+}
+
+/// `c·I + m` (or `m + c·I`) as nalgebra forms it, entry by entry `c·δᵢⱼ + mᵢⱼ`, without
+/// the nine products of `c·I`: `c·1 = c` on the diagonal, `c·0` (a zero of c's sign) off it.
+#[inline]
+fn scaled_identity_plus(c: f64, m: &Matrix3<f64>) -> Matrix3<f64> {
+    let zero = c * 0.0;
+    Matrix3::from_fn(|i, j| {
+        if i == j {
+            c + m[(i, j)]
+        } else {
+            zero + m[(i, j)]
+        }
+    })
 }
 
 /// The force of [`point_load`] alone, N/m: normal drag `c_n·|u_n|·u_n`, axial drag
 /// `c_a·|s|·s·t` (s = t·u) and fluid inertia `ρA(1 + Ca)·(a − (t·a)·t)` (module
 /// documentation).
+#[inline] // into point_load too, whose s, u_n and |u_n| it then shares
 pub(crate) fn point_force(
     section: &MorisonSection,
     tangent: &Vector3<f64>,
@@ -225,4 +268,96 @@ pub(crate) fn point_force(
         force += mf * (fluid_acceleration - ta * t);
     }
     force
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// [`point_load`] as it was before its projectors were formed once per element and its
+    /// `c·I` sums entry by entry: the reference of the bit-for-bit test.
+    fn point_load_reference(
+        section: &MorisonSection,
+        t: &Vector3<f64>,
+        u: &Vector3<f64>,
+        a: &Vector3<f64>,
+    ) -> PointLoad {
+        let s = t.dot(u);
+        let u_n = u - s * t;
+        let un = u_n.norm();
+        let p = Matrix3::identity() - t * t.transpose();
+        let (cn, ca, mf) = (
+            section.normal_drag_factor,
+            section.axial_drag_factor,
+            section.fluid_inertia_per_m,
+        );
+        let j_n = if un > 0.0 {
+            cn * (un * Matrix3::identity() + u_n * u_n.transpose() / un)
+        } else {
+            Matrix3::zeros()
+        };
+        let ta = t.dot(a);
+        let mut d_u = j_n * p;
+        let mut d_t = Matrix3::zeros() - j_n * (s * Matrix3::identity() + t * u.transpose());
+        if ca != 0.0 {
+            d_u += 2.0 * ca * s.abs() * t * t.transpose();
+            d_t += ca * (2.0 * s.abs() * t * u.transpose() + s.abs() * s * Matrix3::identity());
+        }
+        if *a != Vector3::zeros() {
+            d_t -= mf * (ta * Matrix3::identity() + t * a.transpose());
+        }
+        PointLoad {
+            force_n_per_m: point_force(section, t, u, a),
+            d_force_d_relative_velocity: d_u,
+            d_force_d_tangent: d_t,
+            d_force_d_fluid_acceleration: mf * p,
+        }
+    }
+
+    fn bits<const R: usize, const C: usize>(m: &nalgebra::SMatrix<f64, R, C>) -> Vec<u64> {
+        m.iter().map(|x| x.to_bits()).collect()
+    }
+
+    /// The per-element projectors and the entry-by-entry `c·I` sums give the old numbers bit
+    /// for bit: axial drag on and off, fluid at rest and accelerating, a relative velocity
+    /// along the tangent (|u_n| = 0), against it (s < 0, signed zeros off the diagonal).
+    #[test]
+    fn point_load_on_a_chord_is_the_reference_bit_for_bit() {
+        let coefficients = MorisonCoefficients::default();
+        let with_axial = MorisonSection::new(&coefficients, 0.3, 1025.0);
+        let without_axial = MorisonSection {
+            axial_drag_factor: 0.0,
+            ..with_axial
+        };
+        let t = Vector3::new(0.6, -0.48, 0.64).normalize();
+        let cases = [
+            (Vector3::new(0.3, -1.1, 0.25), Vector3::zeros()),
+            (Vector3::new(-0.7, 0.2, -1.3), Vector3::new(0.4, -0.1, 0.9)),
+            (-2.5 * t, Vector3::zeros()),
+            (Vector3::new(0.0, 0.0, -0.2), Vector3::new(0.0, 1e-3, 0.0)),
+            (Vector3::zeros(), Vector3::zeros()),
+        ];
+        for section in [with_axial, without_axial] {
+            let chord = ChordProjector::new(&section, &t);
+            for (u, a) in &cases {
+                let new = point_load(&section, &chord, u, a);
+                let old = point_load_reference(&section, &t, u, a);
+                assert_eq!(bits(&new.force_n_per_m), bits(&old.force_n_per_m));
+                let pairs = [
+                    (
+                        new.d_force_d_relative_velocity,
+                        old.d_force_d_relative_velocity,
+                    ),
+                    (new.d_force_d_tangent, old.d_force_d_tangent),
+                    (
+                        new.d_force_d_fluid_acceleration,
+                        old.d_force_d_fluid_acceleration,
+                    ),
+                ];
+                for (n, o) in pairs {
+                    assert_eq!(bits(&n), bits(&o), "u = {u:?}, a = {a:?}");
+                }
+            }
+        }
+    }
 }
