@@ -116,6 +116,35 @@ impl ChordFluid for DirectFluid<'_> {
     }
 }
 
+/// Still water ([`SeaState::is_still_water`]: no current, no waves): the fluid at rest with
+/// no gradients and the surface at z = 0 — the numbers [`DirectFluid`] gives there, bit for
+/// bit, as constants the element load is compiled against (its fluid terms fold away).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct StillWater;
+
+impl ChordFluid for StillWater {
+    #[inline]
+    fn surface(&self, _xi: f64, _x: &Vector3<f64>) -> ChordSurface {
+        ChordSurface {
+            elevation_m: 0.0,
+            d_elevation_d_xi: 0.0,
+            gradient: [0.0; 2],
+        }
+    }
+
+    #[inline]
+    fn kinematics(&self, _xi: f64, _x: &Vector3<f64>, _gradients: bool) -> ChordPointFluid {
+        ChordPointFluid {
+            velocity_m_per_s: Vector3::zeros(),
+            acceleration_m_per_s2: Vector3::zeros(),
+            d_velocity_d_xi: Vector3::zeros(),
+            d_acceleration_d_xi: Vector3::zeros(),
+            velocity_gradient: Matrix3::zeros(),
+            acceleration_gradient: Matrix3::zeros(),
+        }
+    }
+}
+
 /// The sea at one node, cached for a time step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct NodeFluid {
@@ -238,6 +267,62 @@ impl SeaState {
         NodeFluid {
             wet: x.z <= kinematics.surface_elevation_m,
             kinematics,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fem::evaluation::Want;
+    use crate::loads::hydro::element_load::element_load_into;
+    use crate::loads::hydro::{ChordMotion, ElementHydroLoad, LoadOptions, MorisonSection};
+
+    /// [`StillWater`] is [`DirectFluid`] in still water bit for bit: its fluid at points above
+    /// and below z = 0, and the load (force and derivatives) of wet, dry and piercing
+    /// elements computed from it.
+    #[test]
+    fn still_water_is_the_direct_fluid_of_a_sea_at_rest_bit_for_bit() {
+        let sea = SeaState::still_water(300.0);
+        assert!(sea.is_still_water());
+        let direct = DirectFluid::new(&sea, 3.7);
+        for x in [Vector3::new(1.0, -2.0, -40.0), Vector3::new(0.0, 5.0, 2.0)] {
+            for gradients in [false, true] {
+                let (a, b) = (
+                    direct.kinematics(0.3, &x, gradients),
+                    StillWater.kinematics(0.3, &x, gradients),
+                );
+                assert_eq!(format!("{a:?}"), format!("{b:?}"));
+            }
+            let (a, b) = (direct.surface(0.3, &x), StillWater.surface(0.3, &x));
+            assert_eq!(format!("{a:?}"), format!("{b:?}"));
+        }
+        let section = MorisonSection::new(&Default::default(), 0.3, 1025.0);
+        let options = LoadOptions {
+            added_mass: None,
+            ..LoadOptions::default()
+        };
+        let chords = [
+            (Vector3::new(0.0, 0.0, -50.0), Vector3::new(2.4, 0.3, -48.1)),
+            (Vector3::new(0.0, 0.0, -1.0), Vector3::new(1.0, 0.2, 1.5)),
+            (Vector3::new(0.0, 0.0, 1.0), Vector3::new(1.0, 0.2, 2.0)),
+        ];
+        for (x1, x2) in chords {
+            let chord = ChordMotion {
+                position_m: [x1, x2],
+                velocity_m_per_s: [Vector3::new(0.4, -0.2, 0.1), Vector3::new(-0.3, 0.5, 0.0)],
+            };
+            for want in [Want::Tangent, Want::Residual] {
+                let (mut a, mut b) = (ElementHydroLoad::zero(), ElementHydroLoad::zero());
+                element_load_into(&section, &chord, &direct, &options, want, &mut a);
+                element_load_into(&section, &chord, &StillWater, &options, want, &mut b);
+                let bits = |h: &ElementHydroLoad| {
+                    let m = h.force_n.iter().chain(&h.d_force_d_x).chain(&h.d_force_d_v);
+                    m.map(|x| x.to_bits()).collect::<Vec<_>>()
+                };
+                assert_eq!(bits(&a), bits(&b));
+                assert_eq!(a.wet_length_m.to_bits(), b.wet_length_m.to_bits());
+            }
         }
     }
 }

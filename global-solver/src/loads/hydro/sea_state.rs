@@ -106,6 +106,12 @@ impl SeaState {
             .is_some_and(|w| !w.components().is_empty())
     }
 
+    /// Whether the sea is still water: no current and no waves (the fluid at rest
+    /// everywhere, the surface at z = 0; [`super::chord_fluid::StillWater`]).
+    pub(crate) fn is_still_water(&self) -> bool {
+        self.current.is_none() && self.waves.is_none()
+    }
+
     /// Heights (< 0, ascending) of the current profile's break points (none without
     /// current).
     pub(crate) fn current_break_heights_m(&self) -> Vec<f64> {

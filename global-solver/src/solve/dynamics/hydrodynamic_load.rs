@@ -11,7 +11,8 @@
 //! sea itself, so a line piercing the surface gets its exact wet length). An element that
 //! crosses a break point of the current profile is integrated in pieces split there
 //! ([`piecewise_element_load`](crate::loads::hydro::piecewise::piecewise_element_load)), as
-//! in the statics. Any other evaluation time (the start state) evaluates the sea directly.
+//! in the statics. Any other evaluation time (the start state) evaluates the sea directly;
+//! still water (no current, no waves) is read as [`StillWater`], the same numbers.
 //! Each element's load is written into one buffer and added to the step's equation 3×3
 //! block by 3×3 block.
 //!
@@ -45,7 +46,7 @@ use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::input::Model;
-use crate::loads::hydro::chord_fluid::{CachedChordFluid, DirectFluid, NodeFluid};
+use crate::loads::hydro::chord_fluid::{CachedChordFluid, DirectFluid, NodeFluid, StillWater};
 use crate::loads::hydro::{
     piecewise_element_load_into, wet_buoyancy, ChordBuoyancy, ChordMotion, CurrentPoint,
     CurrentProfile, ElementHydroLoad, LoadOptions, MorisonSection, SeaState,
@@ -245,6 +246,17 @@ impl HydrodynamicLoad {
                 &self.cache[n2],
             );
             piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, want, out);
+        } else if self.sea.is_still_water() {
+            // The same numbers as the direct evaluation, its zeros known at compile time.
+            piecewise_element_load_into(
+                section,
+                &chord,
+                &StillWater,
+                &self.options,
+                breaks,
+                want,
+                out,
+            );
         } else {
             let fluid = DirectFluid::new(&self.sea, t_s);
             piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, want, out);
