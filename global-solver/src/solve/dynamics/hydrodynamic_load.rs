@@ -324,31 +324,25 @@ impl DynamicLoad for HydrodynamicLoad {
 }
 
 /// The force of `h` on the translations of the element's `nodes` and its derivatives, into
-/// `out`: the derivatives 3×3 block by 3×3 block, first ∂F/∂x then ∂F/∂v (each entry gets
-/// its two terms in that order, as added entry by entry). The exact zeros of the
-/// derivatives change no entry: a line moving in a plane has four in every 3×3 block, a
-/// dry-side or still element more.
+/// `out`: the derivatives 3×3 block by 3×3 block, ∂F/∂x and ∂F/∂v of a block in one pass
+/// (each entry gets its two terms in that order, as added entry by entry). The exact zeros
+/// of the derivatives change no entry: a line moving in a plane has four in every 3×3 block,
+/// a dry-side or still element more.
 fn add_element_load(out: &mut LoadOutput<'_>, nodes: [usize; 2], h: &ElementHydroLoad) {
     let first = nodes.map(|n| DOF_PER_NODE * n);
     for (a, f) in h.force_n.iter().enumerate() {
         out.add_force(first[a / 3] + a % 3, *f);
     }
-    for (ra, &i0) in first.iter().enumerate() {
-        for (cb, &j0) in first.iter().enumerate() {
-            let d = h
-                .d_force_d_x
-                .fixed_view::<3, 3>(3 * ra, 3 * cb)
-                .into_owned();
-            out.add_d_force_d_position_block3(i0, j0, &d);
-        }
+    if !out.want().tangent() {
+        return;
     }
     for (ra, &i0) in first.iter().enumerate() {
         for (cb, &j0) in first.iter().enumerate() {
-            let d = h
-                .d_force_d_v
-                .fixed_view::<3, 3>(3 * ra, 3 * cb)
-                .into_owned();
-            out.add_d_force_d_velocity_block3(i0, j0, &d);
+            let block = |m: &nalgebra::SMatrix<f64, 6, 6>| {
+                m.fixed_view::<3, 3>(3 * ra, 3 * cb).into_owned()
+            };
+            let (d_x, d_v) = (block(&h.d_force_d_x), block(&h.d_force_d_v));
+            out.add_d_force_d_position_and_velocity_block3(i0, j0, &d_x, &d_v);
         }
     }
 }

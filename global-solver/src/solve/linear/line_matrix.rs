@@ -183,6 +183,32 @@ impl LineMatrix {
         }
     }
 
+    /// `A[i₀ + r][j₀ + c] += first(r, c)`, then `+= second(r, c)`, for the 3×3 block at DOFs
+    /// `(i₀, j₀)`: [`Self::add_block3`] of `first` then of `second` in one pass (each entry
+    /// gets its two terms in that order, the same numbers). Panics outside the blocks.
+    #[inline]
+    pub fn add_block3_twice(
+        &mut self,
+        i0: usize,
+        j0: usize,
+        first: impl Fn(usize, usize) -> f64,
+        second: impl Fn(usize, usize) -> f64,
+    ) {
+        let (r0, c0) = (i0 % B, j0 % B);
+        assert!(
+            r0 <= 3 && c0 <= 3,
+            "3×3 block ({i0}, {j0}) across two nodes"
+        );
+        let m = self.block_mut(i0 / B, j0 / B);
+        for c in 0..3 {
+            for r in 0..3 {
+                let entry = &mut m[(r0 + r, c0 + c)];
+                *entry += first(r, c);
+                *entry += second(r, c);
+            }
+        }
+    }
+
     /// `A[i][j]`, zero outside the blocks.
     pub fn get(&self, i: usize, j: usize) -> f64 {
         if self.in_band(i, j) {
@@ -538,5 +564,24 @@ mod tests {
             }
         }
         assert_eq!(a.get(0, 12), 0.0);
+    }
+
+    /// One pass adding two terms per entry gives the numbers of two passes, bit for bit.
+    #[test]
+    fn a_block_added_twice_in_one_pass_is_two_additions() {
+        let mut one_pass = random_line_matrix(3, 7, 1.0);
+        let mut two_passes = one_pass.clone();
+        let first = |r: usize, c: usize| 0.1 + (r as f64).sin() * 1e3 - c as f64 / 3.0;
+        let second = |r: usize, c: usize| ((r * 3 + c) as f64).cos() * 1e-7;
+        for (i0, j0) in [(0, 0), (3, 9), (9, 3), (15, 15), (6, 3)] {
+            one_pass.add_block3_twice(i0, j0, first, second);
+            two_passes.add_block3(i0, j0, first);
+            two_passes.add_block3(i0, j0, second);
+        }
+        for i in 0..18 {
+            for j in 0..18 {
+                assert_eq!(one_pass.get(i, j).to_bits(), two_passes.get(i, j).to_bits());
+            }
+        }
     }
 }

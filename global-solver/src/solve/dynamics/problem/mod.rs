@@ -166,50 +166,36 @@ impl LoadOutput<'_> {
         self.tangent.add(i, j, -d);
     }
 
-    /// ∂f_ext/∂q on the 3×3 block at DOFs `(i₀, j₀)` (a node's translations or rotations,
-    /// [`LineMatrix::add_block3`]): `d[(r, c)]` = ∂f_ext[i₀ + r]/∂q[j₀ + c]. An exact zero
+    /// ∂f_ext/∂q and ∂f_ext/∂v on the 3×3 block at DOFs `(i₀, j₀)` (a node's translations or
+    /// rotations, [`LineMatrix::add_block3_twice`]): `d_x[(r, c)]` = ∂f_ext[i₀ + r]/∂q[j₀ + c],
+    /// `d_v` the same for the velocities (enters the tangent times γ/(β·Δt)). One pass over
+    /// the block: each entry gets −∂f/∂q then −γ/(β·Δt)·∂f/∂v, in that order. An exact zero
     /// leaves its entry as it is (as a skipped [`Self::add_d_force_d_position`]).
     #[inline]
-    pub(crate) fn add_d_force_d_position_block3(
+    pub(crate) fn add_d_force_d_position_and_velocity_block3(
         &mut self,
         i0: usize,
         j0: usize,
-        d: &nalgebra::Matrix3<f64>,
-    ) {
-        if !self.want.tangent() {
-            return;
-        }
-        let v = d.map(|x| nonzero_or_identity(-x));
-        self.tangent.add_block3(i0, j0, |r, c| v[(r, c)]);
-    }
-
-    /// ∂f_ext/∂v on the 3×3 block at DOFs `(i₀, j₀)` (enters the tangent times γ/(β·Δt);
-    /// as [`Self::add_d_force_d_position_block3`]).
-    #[inline]
-    pub(crate) fn add_d_force_d_velocity_block3(
-        &mut self,
-        i0: usize,
-        j0: usize,
-        d: &nalgebra::Matrix3<f64>,
+        d_x: &nalgebra::Matrix3<f64>,
+        d_v: &nalgebra::Matrix3<f64>,
     ) {
         if !self.want.tangent() {
             return;
         }
         let vf = self.velocity_factor;
-        let v = d.map(|x| nonzero_or_identity(-vf * x));
-        self.tangent.add_block3(i0, j0, |r, c| v[(r, c)]);
+        let x = d_x.map(negated_or_identity);
+        let v = d_v.map(|x| negated_or_identity(vf * x));
+        self.tangent
+            .add_block3_twice(i0, j0, |r, c| x[(r, c)], |r, c| v[(r, c)]);
     }
 }
 
-/// `v`, or −0 (the identity of addition: `x + (−0) = x` for every x, −0 included) when `v`
-/// is a zero of either sign.
+/// `−x`, or −0 (the identity of addition: `y + (−0) = y` for every y, −0 included) when
+/// `x` is a zero of either sign: `x + 0` turns −0 into +0 and leaves every other x as it is,
+/// so no comparison is needed.
 #[inline]
-fn nonzero_or_identity(v: f64) -> f64 {
-    if v != 0.0 {
-        v
-    } else {
-        -0.0
-    }
+fn negated_or_identity(x: f64) -> f64 {
+    -(x + 0.0)
 }
 
 /// A time-varying external load (harmonic forces here; velocity-dependent loads such as
@@ -681,5 +667,35 @@ mod tests {
             Predictor::ExtrapolatedAcceleration.increment(&c, dt, v, a, None),
             constant
         );
+    }
+
+    /// `−(x + 0)` is the former comparison `if −x ≠ 0 { −x } else { −0 }` bit for bit, for
+    /// zeros of both signs, subnormals, infinities and ordinary numbers, alone and after a
+    /// product by the velocity factor.
+    #[test]
+    fn negated_or_identity_is_the_comparison_bit_for_bit() {
+        let reference = |v: f64| if v != 0.0 { v } else { -0.0 };
+        let xs = [
+            0.0,
+            -0.0,
+            1.5,
+            -2.25e-3,
+            5e-324,
+            -5e-324,
+            f64::MAX,
+            f64::INFINITY,
+            -1e300,
+        ];
+        for x in xs {
+            assert_eq!(
+                negated_or_identity(x).to_bits(),
+                reference(-x).to_bits(),
+                "{x}"
+            );
+            for vf in [200.0, 1e-30, 3.0] {
+                let (new, old) = (negated_or_identity(vf * x), reference(-vf * x));
+                assert_eq!(new.to_bits(), old.to_bits(), "{vf} · {x}");
+            }
+        }
     }
 }
