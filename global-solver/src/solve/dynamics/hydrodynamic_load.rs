@@ -11,7 +11,8 @@
 //! sea itself, so a line piercing the surface gets its exact wet length). An element that
 //! crosses a break point of the current profile is integrated in pieces split there
 //! ([`piecewise_element_load`](crate::loads::hydro::piecewise::piecewise_element_load)), as
-//! in the statics. Any other evaluation time (the start state) evaluates the sea directly.
+//! in the statics. Any other evaluation time (the start state) evaluates the sea directly;
+//! still water (no current, no waves) is read as [`StillWater`], the same numbers.
 //! Each element's load is written into one buffer and added to the step's equation 3×3
 //! block by 3×3 block.
 //!
@@ -45,7 +46,7 @@ use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::input::Model;
-use crate::loads::hydro::chord_fluid::{CachedChordFluid, DirectFluid, NodeFluid};
+use crate::loads::hydro::chord_fluid::{CachedChordFluid, DirectFluid, NodeFluid, StillWater};
 use crate::loads::hydro::{
     piecewise_element_load_into, wet_buoyancy, ChordBuoyancy, ChordMotion, CurrentPoint,
     CurrentProfile, ElementHydroLoad, LoadOptions, MorisonSection, SeaState,
@@ -245,6 +246,17 @@ impl HydrodynamicLoad {
                 &self.cache[n2],
             );
             piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, want, out);
+        } else if self.sea.is_still_water() {
+            // The same numbers as the direct evaluation, its zeros known at compile time.
+            piecewise_element_load_into(
+                section,
+                &chord,
+                &StillWater,
+                &self.options,
+                breaks,
+                want,
+                out,
+            );
         } else {
             let fluid = DirectFluid::new(&self.sea, t_s);
             piecewise_element_load_into(section, &chord, &fluid, &self.options, breaks, want, out);
@@ -312,31 +324,25 @@ impl DynamicLoad for HydrodynamicLoad {
 }
 
 /// The force of `h` on the translations of the element's `nodes` and its derivatives, into
-/// `out`: the derivatives 3×3 block by 3×3 block, first ∂F/∂x then ∂F/∂v (each entry gets
-/// its two terms in that order, as added entry by entry). The exact zeros of the
-/// derivatives change no entry: a line moving in a plane has four in every 3×3 block, a
-/// dry-side or still element more.
+/// `out`: the derivatives 3×3 block by 3×3 block, ∂F/∂x and ∂F/∂v of a block in one pass
+/// (each entry gets its two terms in that order, as added entry by entry). The exact zeros
+/// of the derivatives change no entry: a line moving in a plane has four in every 3×3 block,
+/// a dry-side or still element more.
 fn add_element_load(out: &mut LoadOutput<'_>, nodes: [usize; 2], h: &ElementHydroLoad) {
     let first = nodes.map(|n| DOF_PER_NODE * n);
     for (a, f) in h.force_n.iter().enumerate() {
         out.add_force(first[a / 3] + a % 3, *f);
     }
-    for (ra, &i0) in first.iter().enumerate() {
-        for (cb, &j0) in first.iter().enumerate() {
-            let d = h
-                .d_force_d_x
-                .fixed_view::<3, 3>(3 * ra, 3 * cb)
-                .into_owned();
-            out.add_d_force_d_position_block3(i0, j0, &d);
-        }
+    if !out.want().tangent() {
+        return;
     }
     for (ra, &i0) in first.iter().enumerate() {
         for (cb, &j0) in first.iter().enumerate() {
-            let d = h
-                .d_force_d_v
-                .fixed_view::<3, 3>(3 * ra, 3 * cb)
-                .into_owned();
-            out.add_d_force_d_velocity_block3(i0, j0, &d);
+            let block = |m: &nalgebra::SMatrix<f64, 6, 6>| {
+                m.fixed_view::<3, 3>(3 * ra, 3 * cb).into_owned()
+            };
+            let (d_x, d_v) = (block(&h.d_force_d_x), block(&h.d_force_d_v));
+            out.add_d_force_d_position_and_velocity_block3(i0, j0, &d_x, &d_v);
         }
     }
 }
