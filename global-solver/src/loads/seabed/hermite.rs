@@ -33,7 +33,12 @@
 
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 
-use super::surface::SeabedSurface;
+pub(crate) use super::gap_intervals::penetrating_intervals;
+use super::gap_intervals::{plane_gap_bound, sampled_intervals, GapBound, Intervals};
+use super::hermite_tangent::{
+    add_contact_end_motion, add_gauss_point_tangent, remove_mean_moments,
+};
+use super::surface::{Clearance, SeabedSurface};
 use crate::fem::rotation::skew;
 
 /// Gauss–Legendre points on [−1, 1] and weights, 4 points (exact to degree 7).
@@ -47,9 +52,6 @@ const GAUSS4: [(f64, f64); 4] = [
 /// A point this close to the seabed counts as touching it, m: it carries no force but the
 /// contact tangent.
 const TOUCHING_GAP_M: f64 = 1e-9;
-
-/// Sampling intervals used to find the roots of the gap along an element.
-const SAMPLES: usize = 16;
 
 /// The cubic Hermite centreline of one element (see the module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -117,7 +119,7 @@ impl HermiteShape {
     }
 
     /// ∂x/∂ξ at ξ.
-    fn derivative(&self, xi: f64) -> Vector3<f64> {
+    pub(super) fn derivative(&self, xi: f64) -> Vector3<f64> {
         let x2 = xi * xi;
         let dh = [
             -6.0 * xi + 6.0 * x2,
@@ -131,7 +133,7 @@ impl HermiteShape {
     }
 
     /// ∂x(ξ)/∂[x₁, θ₁, x₂, θ₂] (3 × 12; θ_a the spatial rotation increment of node a).
-    fn b_matrix(&self, h: &[f64; 4]) -> SMatrix<f64, 3, 12> {
+    pub(super) fn b_matrix(&self, h: &[f64; 4]) -> SMatrix<f64, 3, 12> {
         let s = h[2] * self.t[0] + h[3] * self.t[1];
         let se: Matrix3<f64> = s * self.chord.transpose();
         let mut b = SMatrix::<f64, 3, 12>::zeros();
@@ -147,7 +149,7 @@ impl HermiteShape {
     }
 
     /// ∂L/∂[x₁, θ₁, x₂, θ₂].
-    fn d_length(&self) -> SVector<f64, 12> {
+    pub(super) fn d_length(&self) -> SVector<f64, 12> {
         let mut d = SVector::<f64, 12>::zeros();
         d.fixed_rows_mut::<3>(0).copy_from(&(-self.chord));
         d.fixed_rows_mut::<3>(6).copy_from(&self.chord);
@@ -259,99 +261,6 @@ impl ElementContact {
     }
 }
 
-/// The sub-intervals of [0, 1] where `gap` < 0, from the signs at `SAMPLES` + 1 points, each
-/// sign change refined by bisection to round-off.
-pub(crate) fn penetrating_intervals<G: Fn(f64) -> f64 + ?Sized>(
-    gap: &G,
-    out: &mut Vec<(f64, f64)>,
-) {
-    out.clear();
-    let mut prev = (0.0, gap(0.0));
-    let mut start = (prev.1 < 0.0).then_some(0.0);
-    for i in 1..=SAMPLES {
-        let xi = i as f64 / SAMPLES as f64;
-        let g = gap(xi);
-        if (g < 0.0) != (prev.1 < 0.0) {
-            let root = bisect(gap, prev, (xi, g));
-            match start.take() {
-                Some(a) => out.push((a, root)),
-                None => start = Some(root),
-            }
-        }
-        prev = (xi, g);
-    }
-    if let Some(a) = start {
-        out.push((a, 1.0));
-    }
-}
-
-/// A root of `gap` between `a` and `b` (signs differ), to round-off.
-fn bisect<G: Fn(f64) -> f64 + ?Sized>(gap: &G, a: (f64, f64), b: (f64, f64)) -> f64 {
-    let (mut lo, mut hi) = (a, b);
-    for _ in 0..60 {
-        let mid = 0.5 * (lo.0 + hi.0);
-        if mid <= lo.0 || mid >= hi.0 {
-            break;
-        }
-        let g = gap(mid);
-        if (g < 0.0) == (lo.1 < 0.0) {
-            lo = (mid, g);
-        } else {
-            hi = (mid, g);
-        }
-    }
-    // Linear interpolation in the last bracket.
-    if hi.1 != lo.1 {
-        lo.0 + (hi.0 - lo.0) * lo.1 / (lo.1 - hi.1)
-    } else {
-        0.5 * (lo.0 + hi.0)
-    }
-}
-
-/// At a line end (`line_ends[a]`), take the moment of the element-mean reaction
-/// q̄ = ∫q dξ out of the consistent moment (∫H₁₀ dξ = −∫H₁₁ dξ = 1/12): M₁ −= L²/12·t₁ × q̄,
-/// M₂ += L²/12·t₂ × q̄, with the derivatives. The weight ([`crate::loads::Weight`]) is lumped
-/// (forces only): inside a line the consistent moments ±l²/12 of a uniform load cancel
-/// between neighbouring elements, but at a line end a consistent reaction against the
-/// lumped weight leaves the moment w·l²/12, which bends a pipe resting uniformly near a free
-/// or pinned end (6 % of its embedment at 0.5 m elements). There the mean reaction is lumped
-/// like the weight; the varying part, and every interior node, stay consistent. (With the
-/// mean removed in every element, Hetényi's beam at β·l = 0.4 is 0.65 % off instead of
-/// 0.01 %.)
-fn remove_mean_moments(
-    shape: &HermiteShape,
-    q_mean: &Vector3<f64>,
-    d_q_mean: &SMatrix<f64, 3, 12>,
-    line_ends: [bool; 2],
-    tangent: bool,
-    out: &mut ElementContact,
-) {
-    let l = shape.length_m;
-    let dl = shape.d_length();
-    let qx = skew(q_mean);
-    for (a, sign) in [(0usize, 1.0), (1usize, -1.0)] {
-        if !line_ends[a] {
-            continue;
-        }
-        let row = 6 * a + 3;
-        let t = shape.t[a];
-        let m: Vector3<f64> = sign * l * l / 12.0 * t.cross(q_mean);
-        let f = out.force.fixed_rows::<3>(row).into_owned() - m;
-        out.force.fixed_rows_mut::<3>(row).copy_from(&f);
-        if !tangent {
-            continue;
-        }
-        let tx = skew(&t);
-        let mut d: SMatrix<f64, 3, 12> = (sign * l * l / 12.0) * (tx * d_q_mean);
-        let rot: Matrix3<f64> = (sign * l * l / 12.0) * (qx * tx);
-        let cols = d.fixed_view::<3, 3>(0, row).into_owned() + rot;
-        d.fixed_view_mut::<3, 3>(0, row).copy_from(&cols);
-        d += (2.0 / l.max(f64::MIN_POSITIVE)) * m * dl.transpose();
-        let df = out.d_force.fixed_rows::<3>(row).into_owned() - d;
-        out.d_force.fixed_rows_mut::<3>(row).copy_from(&df);
-    }
-}
-
 /// Winkler contact of the element `shape` with `seabed`: modulus c = k·D (`normal_stiffness`
 /// k, N/m³, `contact_diameter_m` D), contact at `offset_m` below the centreline along the
 /// seabed normal (see the module documentation); `line_ends[a]`: node a is an end of the
@@ -365,9 +274,11 @@ pub fn element_hermite_contact<S: SeabedSurface + ?Sized>(
     line_ends: [bool; 2],
 ) -> ElementContact {
     let mut out = ElementContact::clear([0.0; 2], [0.0; 2]);
+    let ends = [seabed.clearance(&shape.x[0]), seabed.clearance(&shape.x[1])];
     hermite_contact_into(
         seabed,
         shape,
+        [&ends[0], &ends[1]],
         contact_diameter_m,
         normal_stiffness_n_per_m3,
         offset_m,
@@ -378,35 +289,63 @@ pub fn element_hermite_contact<S: SeabedSurface + ?Sized>(
     out
 }
 
-/// The nodal reactions k·D·max(δ_a, 0) of the element x₁–x₂ when it is certainly clear of a
-/// plane seabed — both ends clear by more than 0.6·L, a bound of the distance between any
-/// Hermite curve on that chord and the chord (the bow bound of [`element_hermite_contact`]
-/// is at most 4/27·L·(2 + 2) = 0.593·L): one bounding test, no shape built. None when the
-/// element may touch (then [`element_hermite_contact`] decides, with the same result).
+/// The nodal reactions k·D·max(δ_a, 0) of the element x₁–x₂ of chord length `length_m`,
+/// whose nodes have the clearances `ends`, when it is certainly clear of a plane seabed —
+/// both ends clear by more than 0.6·L, a bound of the distance between any Hermite curve on
+/// that chord and the chord (the bow bound of [`element_hermite_contact`] is at most
+/// 4/27·L·(2 + 2) = 0.593·L): one bounding test, no shape built. None when the element may
+/// touch (then [`element_hermite_contact`] decides, with the same result).
 pub(crate) fn certainly_clear<S: SeabedSurface + ?Sized>(
     seabed: &S,
-    x: [&Vector3<f64>; 2],
+    ends: [&Clearance; 2],
+    length_m: f64,
     c: f64,
     offset_m: f64,
 ) -> Option<[f64; 2]> {
     if !seabed.is_plane() {
         return None;
     }
-    let gap = [seabed.clearance(x[0]).gap_m, seabed.clearance(x[1]).gap_m];
-    let delta = [offset_m - gap[0], offset_m - gap[1]];
-    let length = (x[1] - x[0]).norm();
-    (-delta[0].max(delta[1]) > 0.6 * length + TOUCHING_GAP_M)
+    let delta = [offset_m - ends[0].gap_m, offset_m - ends[1].gap_m];
+    (-delta[0].max(delta[1]) > 0.6 * length_m + TOUCHING_GAP_M)
         .then(|| [c * delta[0].max(0.0), c * delta[1].max(0.0)])
 }
 
-/// [`element_hermite_contact`] written into `out` (every field set): the line assembly keeps
-/// the contacts of the touching elements in its own buffers instead of moving them. Without
-/// `tangent` the derivatives are left zero (the forces, nodal normal forces and contact
-/// lengths are the same bit for bit).
+/// The penetrating parts of the curve `shape` whose nodes have the clearances `ends`
+/// (`delta`: their penetrations with the offset): over a plane seabed, settled by
+/// [`plane_gap_bound`] when it decides, else sampled. Touching within TOUCHING_GAP_M counts
+/// as contact (zero force, full tangent), so that a pipe laid exactly on the seabed is
+/// supported in the tangent (as the chord contact at δ₁ = δ₂ = 0) whatever the round-off of
+/// its Hermite points.
+fn contact_intervals<S: SeabedSurface + ?Sized>(
+    seabed: &S,
+    shape: &HermiteShape,
+    ends: [&Clearance; 2],
+    delta: [f64; 2],
+    offset_m: f64,
+) -> Intervals {
+    if seabed.is_plane() {
+        let node_gap = [-delta[0] - TOUCHING_GAP_M, -delta[1] - TOUCHING_GAP_M];
+        match plane_gap_bound(shape, &ends[0].normal, node_gap) {
+            GapBound::Clear => return Intervals::none(),
+            GapBound::Penetrating => return Intervals::whole(),
+            GapBound::Unknown => {}
+        }
+    }
+    let gap = |xi: f64| seabed.clearance(&shape.point(xi)).gap_m - offset_m - TOUCHING_GAP_M;
+    sampled_intervals(&gap)
+}
+
+/// [`element_hermite_contact`] written into `out`, of the element whose nodes have the
+/// clearances `ends`: the line assembly keeps the contacts of the touching elements in its
+/// own buffers instead of moving them. The reactions, penetrations and `touching` are always
+/// set; the rest only when touching (else it keeps an earlier contact's values), and the
+/// derivatives only with `tangent` (the forces, nodal normal forces and contact lengths are
+/// the same bit for bit either way).
 #[allow(clippy::too_many_arguments)] // the contact's inputs, each one thing
 pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
     seabed: &S,
     shape: &HermiteShape,
+    ends: [&Clearance; 2],
     contact_diameter_m: f64,
     normal_stiffness_n_per_m3: f64,
     offset_m: f64,
@@ -415,156 +354,163 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
     out: &mut ElementContact,
 ) {
     let c = normal_stiffness_n_per_m3 * contact_diameter_m;
-    let ends = [seabed.clearance(&shape.x[0]), seabed.clearance(&shape.x[1])];
     let delta = [offset_m - ends[0].gap_m, offset_m - ends[1].gap_m];
-    let reaction = [c * delta[0].max(0.0), c * delta[1].max(0.0)];
-    *out = ElementContact::clear(reaction, delta);
+    out.reaction_n_per_m = [c * delta[0].max(0.0), c * delta[1].max(0.0)];
+    out.penetration_m = delta;
+    out.touching = false;
     // A plane seabed: the curve is within the bow bound of its chord, whose gap is linear.
     if seabed.is_plane() && -delta[0].max(delta[1]) > shape.bow_bound_m() + TOUCHING_GAP_M {
         return;
     }
-    // Touching within TOUCHING_GAP_M counts as contact (zero force, full tangent), so that a
-    // pipe laid exactly on the seabed is supported in the tangent (as the chord contact at
-    // δ₁ = δ₂ = 0) whatever the round-off of its Hermite points.
-    let gap = |xi: f64| seabed.clearance(&shape.point(xi)).gap_m - offset_m - TOUCHING_GAP_M;
-    let mut intervals = Vec::with_capacity(2);
-    penetrating_intervals(&gap, &mut intervals);
+    let intervals = contact_intervals(seabed, shape, ends, delta, offset_m);
     if intervals.is_empty() {
         return;
     }
     out.touching = true;
-    let l = shape.length_m;
-    let dl = shape.d_length();
-    // Σ w·Bᵀq and Σ w·c·δ·H₀₀, H₀₁ (before the factor L).
-    let mut load = SVector::<f64, 12>::zeros();
-    let mut nodal = [0.0; 2];
-    let mut d_nodal = [SVector::<f64, 12>::zeros(); 2];
-    // q̄ = ∫q dξ and its derivative, for the lumped part of the moments at a line end.
-    let at_line_end = line_ends.contains(&true);
-    let mut q_mean = Vector3::<f64>::zeros();
-    let mut d_q_mean = SMatrix::<f64, 3, 12>::zeros();
-    // ∂(Bᵀq)/∂(shape) at the current Gauss point (see [`HermiteShape::b_transpose_times`]).
-    let mut d_btq = SMatrix::<f64, 12, 12>::zeros();
-    for &(a, b) in &intervals {
+    out.nodal_contact_length_m = [0.0; 2];
+    if tangent {
+        out.d_force = SMatrix::zeros();
+    }
+    let point = GaussPointContact {
+        seabed,
+        shape,
+        c,
+        offset_m,
+        at_line_end: line_ends.contains(&true),
+    };
+    let mut sums = GaussSums::zeros();
+    for &(a, b) in intervals.as_slice() {
         let half = 0.5 * (b - a);
         for &(z, w0) in &GAUSS4 {
-            let xi = a + half * (1.0 + z);
-            let w = w0 * half;
-            let h = hermite_functions(xi);
-            let x = shape.point(xi);
-            let cl = seabed.clearance(&x);
-            let pen = (offset_m - cl.gap_m).max(0.0);
-            if offset_m - cl.gap_m < -TOUCHING_GAP_M {
-                continue;
+            point.add(a + half * (1.0 + z), w0 * half, tangent, &mut sums, out);
+        }
+    }
+    sums.finish(shape, line_ends, tangent, out);
+    if tangent {
+        add_contact_end_motion(seabed, shape, intervals.as_slice(), out);
+    }
+}
+
+/// The Gauss sums of one element's contact, before the factor L.
+struct GaussSums {
+    /// Σ w·Bᵀq.
+    load: SVector<f64, 12>,
+    /// Σ w·c·δ·H₀₀, Σ w·c·δ·H₀₁, and their derivatives.
+    nodal: [f64; 2],
+    d_nodal: [SVector<f64, 12>; 2],
+    /// q̄ = ∫q dξ and its derivative, for the lumped part of the moments at a line end.
+    q_mean: Vector3<f64>,
+    d_q_mean: SMatrix<f64, 3, 12>,
+    /// ∂(Bᵀq)/∂(shape) at the current Gauss point (see [`HermiteShape::b_transpose_times`]).
+    d_btq: SMatrix<f64, 12, 12>,
+}
+
+impl GaussSums {
+    fn zeros() -> Self {
+        GaussSums {
+            load: SVector::zeros(),
+            nodal: [0.0; 2],
+            d_nodal: [SVector::zeros(); 2],
+            q_mean: Vector3::zeros(),
+            d_q_mean: SMatrix::zeros(),
+            d_btq: SMatrix::zeros(),
+        }
+    }
+
+    /// The contact's forces, nodal normal forces and contact lengths (the sums times L, the
+    /// mean moments at a line end taken out) and, with `tangent`, their derivatives (with
+    /// those through L), into `out`.
+    fn finish(
+        &self,
+        shape: &HermiteShape,
+        line_ends: [bool; 2],
+        tangent: bool,
+        out: &mut ElementContact,
+    ) {
+        let l = shape.length_m;
+        let dl = shape.d_length();
+        out.force = l * self.load;
+        if tangent {
+            out.d_force += self.load * dl.transpose();
+        }
+        if line_ends.contains(&true) {
+            remove_mean_moments(shape, &self.q_mean, &self.d_q_mean, line_ends, tangent, out);
+        }
+        for k in 0..2 {
+            out.nodal_normal_force_n[k] = l * self.nodal[k];
+            let lk = out.nodal_contact_length_m[k];
+            out.nodal_contact_length_m[k] = l * lk;
+            if tangent {
+                out.d_nodal_normal_force[k] = l * self.d_nodal[k] + self.nodal[k] * dl;
+                out.d_nodal_contact_length[k] = lk * dl;
             }
-            let q = c * pen * cl.normal;
-            if !tangent {
-                let (btq, _, _) = shape.b_transpose_load(&h, &q);
-                if at_line_end {
-                    q_mean += w * q;
-                }
-                load += w * btq;
-                for (k, hk) in [h[0], h[1]].into_iter().enumerate() {
-                    nodal[k] += w * c * pen * hk;
-                    out.nodal_contact_length_m[k] += w * hk;
-                }
-                continue;
+        }
+    }
+}
+
+/// The Winkler reaction of one element at its Gauss points: modulus `c`, contact at
+/// `offset_m` below the centreline.
+struct GaussPointContact<'a, S: SeabedSurface + ?Sized> {
+    seabed: &'a S,
+    shape: &'a HermiteShape,
+    c: f64,
+    offset_m: f64,
+    at_line_end: bool,
+}
+
+impl<S: SeabedSurface + ?Sized> GaussPointContact<'_, S> {
+    /// The reaction q = c·δ·n at ξ, with weight `w`, into `sums` (its share of the tangent,
+    /// with `tangent`, into `out.d_force`; its contact length into `out`). Nothing where the
+    /// point is clear by more than TOUCHING_GAP_M.
+    fn add(&self, xi: f64, w: f64, tangent: bool, sums: &mut GaussSums, out: &mut ElementContact) {
+        let (shape, c, offset_m) = (self.shape, self.c, self.offset_m);
+        let h = hermite_functions(xi);
+        let x = shape.point(xi);
+        let cl = self.seabed.clearance(&x);
+        let pen = (offset_m - cl.gap_m).max(0.0);
+        if offset_m - cl.gap_m < -TOUCHING_GAP_M {
+            return;
+        }
+        let q = c * pen * cl.normal;
+        if !tangent {
+            let (btq, _, _) = shape.b_transpose_load(&h, &q);
+            if self.at_line_end {
+                sums.q_mean += w * q;
             }
-            let bm = shape.b_matrix(&h);
-            // ∂q/∂x = c(−n nᵀ + δ ∂n/∂x).
-            let dq_dx: Matrix3<f64> =
-                c * (pen * cl.d_normal_d_x - cl.normal * cl.normal.transpose());
-            // ∂δ/∂q = −nᵀB.
-            let bt_n: SVector<f64, 12> = bm.transpose() * cl.normal;
-            let btq = shape.b_transpose_times(&h, &q, &mut d_btq);
-            if at_line_end {
-                q_mean += w * q;
-                d_q_mean += (w * dq_dx) * bm;
-            }
-            load += w * btq;
-            add_gauss_point_tangent(&mut out.d_force, w * l, &bm, &dq_dx, &cl, c, &bt_n, &d_btq);
-            let d_pen: SVector<f64, 12> = -bt_n;
+            sums.load += w * btq;
             for (k, hk) in [h[0], h[1]].into_iter().enumerate() {
-                nodal[k] += w * c * pen * hk;
-                d_nodal[k] += (w * c * hk) * d_pen;
+                sums.nodal[k] += w * c * pen * hk;
                 out.nodal_contact_length_m[k] += w * hk;
             }
+            return;
         }
-    }
-    out.force = l * load;
-    if tangent {
-        out.d_force += load * dl.transpose();
-    }
-    if at_line_end {
-        remove_mean_moments(shape, &q_mean, &d_q_mean, line_ends, tangent, out);
-    }
-    for k in 0..2 {
-        out.nodal_normal_force_n[k] = l * nodal[k];
-        let lk = out.nodal_contact_length_m[k];
-        out.nodal_contact_length_m[k] = l * lk;
-        if tangent {
-            out.d_nodal_normal_force[k] = l * d_nodal[k] + nodal[k] * dl;
-            out.d_nodal_contact_length[k] = lk * dl;
+        let bm = shape.b_matrix(&h);
+        // ∂q/∂x = c(−n nᵀ + δ ∂n/∂x).
+        let dq_dx: Matrix3<f64> = c * (pen * cl.d_normal_d_x - cl.normal * cl.normal.transpose());
+        // ∂δ/∂q = −nᵀB.
+        let bt_n: SVector<f64, 12> = bm.transpose() * cl.normal;
+        let btq = shape.b_transpose_times(&h, &q, &mut sums.d_btq);
+        if self.at_line_end {
+            sums.q_mean += w * q;
+            sums.d_q_mean += (w * dq_dx) * bm;
         }
-    }
-    if tangent {
-        add_contact_end_motion(seabed, shape, &intervals, out);
-    }
-}
-
-/// One Gauss point's share `wl`·(Bᵀ·∂q/∂x·B + ∂(Bᵀq)/∂q) of the tangent, into `d_force`.
-/// Where the seabed normal is locally constant (∂n/∂x = 0: flat, plane, profile segment)
-/// ∂q/∂x = −c·n·nᵀ and Bᵀ·∂q/∂x·B = −c·(Bᵀn)(Bᵀn)ᵀ, a rank-one product of `bt_n` = Bᵀn
-/// (144 products instead of the dense 12×3·3×3·3×12; the same numbers on a flat seabed,
-/// round-off apart on an inclined one); otherwise the dense product.
-#[allow(clippy::too_many_arguments)]
-fn add_gauss_point_tangent(
-    d_force: &mut SMatrix<f64, 12, 12>,
-    wl: f64,
-    bm: &SMatrix<f64, 3, 12>,
-    dq_dx: &Matrix3<f64>,
-    cl: &super::surface::Clearance,
-    c: f64,
-    bt_n: &SVector<f64, 12>,
-    d_btq: &SMatrix<f64, 12, 12>,
-) {
-    if cl.d_normal_d_x != Matrix3::zeros() {
-        *d_force += wl * (bm.transpose() * dq_dx * bm + d_btq);
-        return;
-    }
-    let g: SVector<f64, 12> = bt_n * (-c);
-    for j in 0..12 {
-        let col = (g * bt_n[j] + d_btq.column(j)) * wl;
-        let mut into = d_force.column_mut(j);
-        into += col;
-    }
-}
-
-/// The part of ∂(nodal contact length)/∂q from the motion of the contact ends: at a root
-/// ξ_r of the gap g(ξ) inside the element, ∂ξ_r/∂q = −Bᵀn/(nᵀx′(ξ_r)) (g(ξ_r) = 0 held), and
-/// (Leibniz) ∂l_k = L·H_k(b)·∂b − L·H_k(a)·∂a for a penetrating interval (a, b).
-fn add_contact_end_motion<S: SeabedSurface + ?Sized>(
-    seabed: &S,
-    shape: &HermiteShape,
-    intervals: &[(f64, f64)],
-    out: &mut ElementContact,
-) {
-    let l = shape.length_m;
-    for &(a, b) in intervals {
-        for (xi, sign) in [(a, -1.0), (b, 1.0)] {
-            if xi <= 0.0 || xi >= 1.0 {
-                continue;
-            }
-            let n = seabed.clearance(&shape.point(xi)).normal;
-            let slope = n.dot(&shape.derivative(xi));
-            if slope.abs() < f64::MIN_POSITIVE.sqrt() {
-                continue;
-            }
-            let h = hermite_functions(xi);
-            let d_xi: SVector<f64, 12> = -(shape.b_matrix(&h).transpose() * n) / slope;
-            for (k, hk) in [h[0], h[1]].into_iter().enumerate() {
-                out.d_nodal_contact_length[k] += (sign * l * hk) * d_xi;
-            }
+        sums.load += w * btq;
+        let wl = w * shape.length_m;
+        add_gauss_point_tangent(
+            &mut out.d_force,
+            wl,
+            &bm,
+            &dq_dx,
+            &cl,
+            c,
+            &bt_n,
+            &sums.d_btq,
+        );
+        let d_pen: SVector<f64, 12> = -bt_n;
+        for (k, hk) in [h[0], h[1]].into_iter().enumerate() {
+            sums.nodal[k] += w * c * pen * hk;
+            sums.d_nodal[k] += (w * c * hk) * d_pen;
+            out.nodal_contact_length_m[k] += w * hk;
         }
     }
 }
@@ -602,7 +548,9 @@ mod tests {
                     offset,
                     [false; 2],
                 );
-                match certainly_clear(&seabed, [&x1, &x2], k * diameter, offset) {
+                let ends = [seabed.clearance(&x1), seabed.clearance(&x2)];
+                let length = (x2 - x1).norm();
+                match certainly_clear(&seabed, [&ends[0], &ends[1]], length, k * diameter, offset) {
                     Some(reaction) => {
                         settled += 1;
                         assert!(!full.touching, "settled but touching at gap {gap}");
@@ -617,5 +565,73 @@ mod tests {
             settled > 100 && touching_near_bound > 10,
             "{settled} {touching_near_bound}"
         );
+    }
+
+    /// Every field of a contact, as bits (for exact comparisons).
+    fn bits(c: &ElementContact, tangent: bool) -> Vec<u64> {
+        let mut v: Vec<f64> = c.force.iter().copied().collect();
+        v.extend(c.nodal_normal_force_n);
+        v.extend(c.reaction_n_per_m);
+        v.extend(c.penetration_m);
+        v.extend(c.nodal_contact_length_m);
+        v.push(f64::from(u8::from(c.touching)));
+        if tangent {
+            v.extend(c.d_force.iter());
+            v.extend(c.d_nodal_normal_force.iter().flat_map(|d| d.iter()));
+            v.extend(c.d_nodal_contact_length.iter().flat_map(|d| d.iter()));
+        }
+        v.into_iter().map(f64::to_bits).collect()
+    }
+
+    /// Written into a slot holding another element's contact, a contact is the fresh one
+    /// bit for bit (every field it owns overwritten): with the tangent all of it, without it
+    /// the forces, nodal forces and lengths; fully, partly and not penetrating elements at
+    /// a line end and inside, on a flat, an inclined and a profile seabed.
+    #[test]
+    fn contact_into_a_used_slot_is_the_fresh_contact() {
+        use crate::loads::seabed::surface::Profile;
+        let profile = Profile::new(0.0, &[[-50.0, 100.0], [1.0, 100.2], [50.0, 99.0]]);
+        let seabeds = [
+            Seabed::flat(100.0),
+            Seabed::plane(0.0, 0.0, 100.0, 30.0, 5.0),
+            Seabed::Profile(std::sync::Arc::new(profile)),
+        ];
+        let (d, k, offset) = (0.3, 1e5, 0.15);
+        for seabed in &seabeds {
+            let at = |x: f64, dz: f64| Vector3::new(x, 0.3 * x, seabed.height_at(x, 0.3 * x) + dz);
+            let shape = |z1: f64, z2: f64, bend: f64| {
+                let (x1, x2) = (at(0.0, z1), at(2.5, z2));
+                let e = (x2 - x1).normalize();
+                let up = Vector3::z();
+                HermiteShape::new(x1, x2, e - bend * up, e + bend * up)
+            };
+            let mut dirty =
+                element_hermite_contact(seabed, &shape(-0.4, -0.5, 0.2), d, k, 0.0, [true, true]);
+            dirty.d_force.fill(7.0);
+            for (z1, z2, bend) in [
+                (-0.3, -0.2, 0.1),
+                (0.1, 0.2, 0.3),
+                (0.05, -0.05, -0.2),
+                (2.0, 2.5, 0.0),
+            ] {
+                let s = shape(z1, z2, bend);
+                let ends = [seabed.clearance(&s.x[0]), seabed.clearance(&s.x[1])];
+                for line_ends in [[true, false], [false, false]] {
+                    let fresh = element_hermite_contact(seabed, &s, d, k, offset, line_ends);
+                    for tangent in [true, false] {
+                        let mut slot = dirty;
+                        let e = [&ends[0], &ends[1]];
+                        hermite_contact_into(
+                            seabed, &s, e, d, k, offset, line_ends, tangent, &mut slot,
+                        );
+                        assert_eq!(slot.touching, fresh.touching);
+                        assert_eq!(slot.reaction_n_per_m, fresh.reaction_n_per_m);
+                        if fresh.touching {
+                            assert_eq!(bits(&slot, tangent), bits(&fresh, tangent));
+                        }
+                    }
+                }
+            }
+        }
     }
 }

@@ -18,10 +18,10 @@ use nalgebra::{Matrix3, SMatrix, Vector3};
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
+use super::element_contact::element_contact;
 use super::friction::{FrictionAnchor, SeabedFriction};
-use super::hermite::{certainly_clear, hermite_contact_into, ElementContact, HermiteShape};
-use super::normal::element_normal_contact;
-use super::surface::SeabedSurface;
+use super::hermite::ElementContact;
+use super::surface::{Clearance, SeabedSurface};
 
 /// The translational or the rotational DOFs of a node.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -202,86 +202,6 @@ impl From<([usize; 2], f64)> for ContactElement {
     }
 }
 
-/// The normal contact of `el` at `positions`, on its Hermite shape (its derivatives only
-/// with `tangent`) or its chord: `Err` with
-/// the nodal reactions (k·D·max(δ, 0), for output) when no part of it touches, else `Ok`
-/// with the contact written into `out`. An element clear of a plane seabed by more than its
-/// reach is settled by one bounding test ([`certainly_clear`]), nothing built or moved.
-fn element_contact<S: SeabedSurface + ?Sized>(
-    seabed: &S,
-    k: f64,
-    positions: &[Vector3<f64>],
-    el: &ContactElement,
-    tangent: bool,
-    out: &mut ElementContact,
-) -> Result<(), [f64; 2]> {
-    let [n1, n2] = el.nodes;
-    let (x1, x2) = (positions[n1], positions[n2]);
-    match el.tangents {
-        Some([t1, t2]) => {
-            let c = k * el.contact_diameter_m;
-            if let Some(reaction) = certainly_clear(seabed, [&x1, &x2], c, el.offset_m) {
-                return Err(reaction);
-            }
-            let shape = HermiteShape::new(x1, x2, t1, t2);
-            hermite_contact_into(
-                seabed,
-                &shape,
-                el.contact_diameter_m,
-                k,
-                el.offset_m,
-                el.line_ends,
-                tangent,
-                out,
-            );
-        }
-        None => {
-            let c = if el.offset_m == 0.0 {
-                element_normal_contact(seabed, &x1, &x2, el.contact_diameter_m, k)
-            } else {
-                // The contact surface is the chord moved by the offset against the normal
-                // (exact for a plane seabed).
-                let n = seabed.clearance(&x1).normal * el.offset_m;
-                element_normal_contact(seabed, &(x1 - n), &(x2 - n), el.contact_diameter_m, k)
-            };
-            *out = ElementContact {
-                force: Default::default(),
-                d_force: Default::default(),
-                nodal_normal_force_n: c.nodal_normal_force_n,
-                d_nodal_normal_force: Default::default(),
-                reaction_n_per_m: c.reaction_n_per_m,
-                penetration_m: c.penetration_m,
-                nodal_contact_length_m: c.nodal_contact_length_m,
-                d_nodal_contact_length: Default::default(),
-                touching: c.penetration_m.iter().any(|&d| d >= 0.0),
-            };
-            for a in 0..2 {
-                out.force
-                    .fixed_rows_mut::<3>(6 * a)
-                    .copy_from(&c.force_n.fixed_rows::<3>(3 * a));
-                for k in 0..2 {
-                    out.d_nodal_normal_force[k]
-                        .fixed_rows_mut::<3>(6 * a)
-                        .copy_from(&c.d_nodal_normal_force_d_x[k].fixed_rows::<3>(3 * a));
-                    out.d_nodal_contact_length[k]
-                        .fixed_rows_mut::<3>(6 * a)
-                        .copy_from(&c.d_nodal_contact_length_d_x[k].fixed_rows::<3>(3 * a));
-                }
-                for b in 0..2 {
-                    out.d_force
-                        .fixed_view_mut::<3, 3>(6 * a, 6 * b)
-                        .copy_from(&c.d_force_d_x.fixed_view::<3, 3>(3 * a, 3 * b));
-                }
-            }
-        }
-    }
-    if out.touching {
-        Ok(())
-    } else {
-        Err(out.reaction_n_per_m)
-    }
-}
-
 /// Work space of [`assemble_line_seabed`] (allocate once per line, reuse every evaluation),
 /// and its per-node outputs.
 #[derive(Debug, Clone, Default)]
@@ -295,6 +215,8 @@ pub struct SeabedScratch {
     /// The elements as the seabed sees them, and how many elements meet at each node.
     contact_elements: Vec<ContactElement>,
     elements_at_node: Vec<u8>,
+    /// The clearance of every node (when some element is on its Hermite shape).
+    clearances: Vec<Clearance>,
     normal_force_n: Vec<f64>,
     contact_length_m: Vec<f64>,
     pipe_direction: Vec<Vector3<f64>>,
@@ -312,6 +234,7 @@ impl SeabedScratch {
             touching: 0,
             contact_elements: Vec::with_capacity(elements),
             elements_at_node: vec![0; nodes],
+            clearances: Vec::with_capacity(nodes),
             normal_force_n: vec![0.0; nodes],
             contact_length_m: vec![0.0; nodes],
             pipe_direction: vec![Vector3::zeros(); nodes],
@@ -437,6 +360,12 @@ fn normal_pass<S, A, I>(
     for el in &mut els {
         el.line_ends = el.nodes.map(|n| count[n] == 1);
     }
+    scratch.clearances.clear();
+    if els.iter().any(|el| el.tangents.is_some()) {
+        scratch
+            .clearances
+            .extend(positions.iter().map(|x| seabed.clearance(x)));
+    }
     for el in &els {
         let pair = el.nodes;
         let [n1, n2] = pair;
@@ -450,7 +379,8 @@ fn normal_pass<S, A, I>(
         }
         let c = &mut scratch.contacts[scratch.touching];
         // (The slot holds an earlier contact unless this one touches.)
-        let contact = element_contact(seabed, k, positions, el, out.wants_tangent(), c);
+        let tangent = out.wants_tangent();
+        let contact = element_contact(seabed, k, positions, &scratch.clearances, el, tangent, c);
         let reaction = match contact {
             Ok(()) => c.reaction_n_per_m,
             Err(reaction) => reaction,

@@ -22,8 +22,11 @@
 //! the line and its derivative with respect to the node positions. A solver whose residual
 //! is `R = f_int − f_ext` adds `−d_force_d_x` to its tangent stiffness.
 
+pub(crate) mod element_contact;
 pub(crate) mod friction;
+pub(crate) mod gap_intervals;
 pub(crate) mod hermite;
+pub(crate) mod hermite_tangent;
 pub(crate) mod line;
 pub(crate) mod normal;
 pub(crate) mod soil_shear;
