@@ -87,8 +87,9 @@ impl Clone for StepState {
 /// `Mₑ·x` of a 12×12 element matrix (column-major) and a 12-vector, as a sum over the
 /// columns in order, `y = Σⱼ Mₑ[:, j]·xⱼ`: the summation order of nalgebra's fixed-size
 /// product (`gemv`), so the result is the same bit for bit, with the loops unrolled and
-/// vectorised.
-#[inline]
+/// vectorised. Not inlined: inlined into [`DynamicProblem::mass_times`] its registers
+/// spilled (≈ 500 instructions per element with the gathers, ≈ 310 as a call, issue 18).
+#[inline(never)]
 fn element_product(me: &crate::fem::element::Matrix12, x: &[f64; 12]) -> [f64; 12] {
     let m = me.as_slice();
     let mut y = [0.0; 12];
@@ -101,6 +102,12 @@ fn element_product(me: &crate::fem::element::Matrix12, x: &[f64; 12]) -> [f64; 1
         }
     }
     y
+}
+
+/// The six DOFs of the node whose first DOF is `o`.
+#[inline]
+fn node_dofs(x: &[f64], o: usize) -> &[f64; 6] {
+    x[o..o + 6].try_into().expect("six DOFs per node")
 }
 
 /// The rotational columns of the element matrix `k` (12×12 by columns) times the inverse
@@ -487,16 +494,20 @@ impl<'a> DynamicProblem<'a> {
     pub fn mass_times(&self, x: &[f64], out: &mut [f64]) {
         if self.consistent_mass {
             out.iter_mut().for_each(|v| *v = 0.0);
-            for (e, me) in self.element_mass_matrices.iter().enumerate() {
-                let [n1, n2] = self.statics.line.mesh.elements[e].nodes;
-                let (o1, o2) = (DOF_PER_NODE * n1, DOF_PER_NODE * n2);
-                let mut xe = [0.0; 12];
-                xe[..6].copy_from_slice(&x[o1..o1 + 6]);
-                xe[6..].copy_from_slice(&x[o2..o2 + 6]);
-                let y = element_product(me, &xe);
-                for k in 0..6 {
-                    out[o1 + k] += y[k];
-                    out[o2 + k] += y[6 + k];
+            let elements = &self.statics.line.mesh.elements;
+            for (me, el) in self.element_mass_matrices.iter().zip(elements) {
+                let [o1, o2] = el.nodes.map(|n| DOF_PER_NODE * n);
+                let (x1, x2) = (node_dofs(x, o1), node_dofs(x, o2));
+                let y = element_product(
+                    me,
+                    &std::array::from_fn(|k| if k < 6 { x1[k] } else { x2[k - 6] }),
+                );
+                // The two nodes differ: each entry gets the same additions in the same order.
+                for (o, v) in out[o1..o1 + 6].iter_mut().zip(&y[..6]) {
+                    *o += v;
+                }
+                for (o, v) in out[o2..o2 + 6].iter_mut().zip(&y[6..]) {
+                    *o += v;
                 }
             }
             return;
@@ -520,9 +531,15 @@ impl<'a> DynamicProblem<'a> {
     pub(super) fn add_mass_tangent_consistent(&mut self, f: f64, out: &mut Assembly) {
         let w = &mut self.work;
         if w.scaled_mass_factor != Some(f) {
-            w.scaled_mass.clear();
+            // In place (`me * f` entry by entry, without a temporary 12×12 per element).
+            let masses = &self.element_mass_matrices;
             w.scaled_mass
-                .extend(self.element_mass_matrices.iter().map(|me| me * f));
+                .resize(masses.len(), crate::fem::element::Matrix12::zeros());
+            for (km, me) in w.scaled_mass.iter_mut().zip(masses) {
+                for (k, m) in km.as_mut_slice().iter_mut().zip(me.as_slice()) {
+                    *k = m * f;
+                }
+            }
             w.scaled_mass_factor = Some(f);
         }
         let t = &mut w.inverse_tangents;
