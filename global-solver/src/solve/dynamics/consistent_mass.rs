@@ -106,13 +106,62 @@ const fn row_in_block() -> [[u8; 12]; 4] {
     t
 }
 
-/// The block `(R·L)·Rᵀ` of the 3×3 block `(bi, bj)` of `local`, the product `R·L` taken over
-/// the one structurally non-zero entry of each column of `L` ([`GROUP`]): the terms left out
-/// are exact zeros, so the block is the dense product's numbers (up to the sign of an entry
-/// that is exactly zero).
+/// Position of each local DOF in its bending group's DOF list of [`local_mass_matrix`]
+/// (`(v, θz)`: 1, 5, 7, 11; `(w, θy)`: 2, 4, 8, 10); unused for the other groups.
+const BENDING_POSITION: [usize; 12] = [0, 0, 0, 0, 1, 1, 0, 2, 2, 0, 3, 3];
+
+/// The distinct entries of [`local_mass_matrix`], each computed as it computes it (the same
+/// operations on the same numbers, so equal bit for bit), without the 12×12 matrix: the
+/// axial `2a`, `a` (`a = μ_axial·l/6`), the two Hermite blocks `0 + f·h` (`f = μ_t·l/420`,
+/// [`hermite_block`]) with `J` added on their rotational diagonal, and the torsion `0 + J`.
+#[derive(Debug, Clone, Copy)]
+struct LocalMass {
+    axial: [f64; 2],
+    bending: [Matrix4<f64>; 2],
+    torsion: f64,
+}
+
+impl LocalMass {
+    fn new(l: f64, mu_axial: f64, mu_transverse: f64, j_node: f64) -> Self {
+        let a = mu_axial * l / 6.0;
+        let f = mu_transverse * l / 420.0;
+        let bending = [1.0, -1.0].map(|sign| {
+            let h = hermite_block(l, sign);
+            let mut b = Matrix4::from_fn(|i, j| 0.0 + f * h[(i, j)]);
+            // θ₁, θ₂ are the block's entries 1 and 3.
+            b[(1, 1)] += j_node;
+            b[(3, 3)] += j_node;
+            b
+        });
+        Self {
+            axial: [2.0 * a, a],
+            bending,
+            torsion: 0.0 + j_node,
+        }
+    }
+
+    /// Entry `(row, col)` of [`local_mass_matrix`] for two DOFs of the same coupling group
+    /// ([`GROUP`]).
+    #[inline(always)]
+    fn entry(&self, row: usize, col: usize) -> f64 {
+        match GROUP[col] {
+            0 => self.axial[usize::from(row != col)],
+            1 | 2 => {
+                self.bending[usize::from(GROUP[col] - 1)]
+                    [(BENDING_POSITION[row], BENDING_POSITION[col])]
+            }
+            _ => self.torsion,
+        }
+    }
+}
+
+/// The block `(R·L)·Rᵀ` of the 3×3 block `(bi, bj)` of the local mass, the product `R·L`
+/// taken over the one structurally non-zero entry of each column of `L` ([`GROUP`]): the
+/// terms left out are exact zeros, so the block is the dense product's numbers (up to the
+/// sign of an entry that is exactly zero).
 #[inline(always)]
 fn rotated_block(
-    local: &Matrix12,
+    local: &LocalMass,
     r: &Matrix3<f64>,
     rt: &Matrix3<f64>,
     bi: usize,
@@ -123,7 +172,7 @@ fn rotated_block(
         let c = 3 * bj + m;
         let k = ROW_IN_BLOCK[bi][c] as usize;
         if k < 3 {
-            let l = local[(3 * bi + k, c)];
+            let l = local.entry(3 * bi + k, c);
             for i in 0..3 {
                 rl[(i, m)] = r[(i, k)] * l;
             }
@@ -138,36 +187,39 @@ fn rotated_block(
 /// `L₃₂ = −L₁₀`, `L₂₁ = −L₀₃`, `L₃₀ = −L₁₂`, the Hermite entries `±22l`, `±13l` and the
 /// diagonal ones being the same products), and so do their rotations, bit for bit: those are
 /// copied. Every entry of `g` is overwritten.
-fn rotated_to_global(local: &Matrix12, r: &Matrix3<f64>, g: &mut Matrix12) {
-    const COMPUTED: [(usize, usize); 8] = [
-        (0, 0),
-        (0, 2),
-        (1, 1),
-        (1, 3),
-        (0, 1),
-        (1, 0),
-        (0, 3),
-        (1, 2),
-    ];
-    /// The block each computed one also gives: `(bi, bj, negated)`.
-    const COPY: [(usize, usize, bool); 8] = [
-        (2, 2, false),
-        (2, 0, false),
-        (3, 3, false),
-        (3, 1, false),
-        (2, 3, true),
-        (3, 2, true),
-        (2, 1, true),
-        (3, 0, true),
-    ];
+fn rotated_to_global(local: &LocalMass, r: &Matrix3<f64>, g: &mut Matrix12) {
+    // Each block a monomorphic call: the group look-ups fold to constants (issue 18).
     let rt = r.transpose();
-    for (&(bi, bj), &(ci, cj, negated)) in COMPUTED.iter().zip(&COPY) {
-        let blk = rotated_block(local, r, &rt, bi, bj);
-        g.fixed_view_mut::<3, 3>(3 * bi, 3 * bj).copy_from(&blk);
-        let mut dst = g.fixed_view_mut::<3, 3>(3 * ci, 3 * cj);
-        for (d, x) in dst.iter_mut().zip(blk.iter()) {
-            *d = if negated { -*x } else { *x };
-        }
+    place_block::<0, 0, 2, 2, false>(local, r, &rt, g);
+    place_block::<0, 2, 2, 0, false>(local, r, &rt, g);
+    place_block::<1, 1, 3, 3, false>(local, r, &rt, g);
+    place_block::<1, 3, 3, 1, false>(local, r, &rt, g);
+    place_block::<0, 1, 2, 3, true>(local, r, &rt, g);
+    place_block::<1, 0, 3, 2, true>(local, r, &rt, g);
+    place_block::<0, 3, 2, 1, true>(local, r, &rt, g);
+    place_block::<1, 2, 3, 0, true>(local, r, &rt, g);
+}
+
+/// The rotated block `(BI, BJ)` ([`rotated_block`]) into `g`, and into the block `(CI, CJ)`
+/// it equals (negated when `NEGATED`).
+#[inline(always)]
+fn place_block<
+    const BI: usize,
+    const BJ: usize,
+    const CI: usize,
+    const CJ: usize,
+    const NEGATED: bool,
+>(
+    local: &LocalMass,
+    r: &Matrix3<f64>,
+    rt: &Matrix3<f64>,
+    g: &mut Matrix12,
+) {
+    let blk = rotated_block(local, r, rt, BI, BJ);
+    g.fixed_view_mut::<3, 3>(3 * BI, 3 * BJ).copy_from(&blk);
+    let mut dst = g.fixed_view_mut::<3, 3>(3 * CI, 3 * CJ);
+    for (d, x) in dst.iter_mut().zip(blk.iter()) {
+        *d = if NEGATED { -*x } else { *x };
     }
 }
 
@@ -219,7 +271,7 @@ pub fn consistent_mass_in_sea(
             } else {
                 0.0
             };
-        let local = local_mass_matrix(l, m.mass_kg_per_m, mu_t, 0.5 * m.rotary_inertia_kg_m * l);
+        let local = LocalMass::new(l, m.mass_kg_per_m, mu_t, 0.5 * m.rotary_inertia_kg_m * l);
         let r = CorotatedFrame::axes_of(&line.element_nodes(config, ei));
         rotated_to_global(&local, &r, g);
         if !fully_wet && s1 + s2 > 0.0 {
@@ -262,7 +314,7 @@ mod tests {
         let r = nalgebra::Rotation3::from_scaled_axis(nalgebra::Vector3::new(0.3, -1.1, 0.6))
             .into_inner();
         let mut g = Matrix12::from_element(f64::NAN);
-        rotated_to_global(&local, &r, &mut g);
+        rotated_to_global(&LocalMass::new(2.5, 3.0, 4.5, 0.7), &r, &mut g);
         for bi in 0..4 {
             for bj in 0..4 {
                 let dense = r * local.fixed_view::<3, 3>(3 * bi, 3 * bj) * r.transpose();
@@ -271,6 +323,29 @@ mod tests {
                     dense,
                     "block {bi} {bj}"
                 );
+            }
+        }
+    }
+
+    /// Issue 18: the distinct entries are [`local_mass_matrix`]'s bit for bit, on every pair
+    /// of DOFs of one coupling group (and those of different groups are its zeros).
+    #[test]
+    fn local_entries_are_the_local_matrix_bit_for_bit() {
+        for (l, mu_a, mu_t, j) in [
+            (2.5, 3.0, 4.5, 0.7),
+            (0.37, 41.3, 97.1, 1e-3),
+            (7.0, 1.0, 1.0, 0.0),
+        ] {
+            let dense = local_mass_matrix(l, mu_a, mu_t, j);
+            let local = LocalMass::new(l, mu_a, mu_t, j);
+            for row in 0..12 {
+                for col in 0..12 {
+                    if GROUP[row] == GROUP[col] {
+                        assert_eq!(local.entry(row, col).to_bits(), dense[(row, col)].to_bits());
+                    } else {
+                        assert_eq!(dense[(row, col)], 0.0);
+                    }
+                }
             }
         }
     }
