@@ -241,7 +241,8 @@ impl DynamicProblem<'_> {
             )
     }
 
-    /// v₁, a₁ and the incremental rotation vectors at `config`.
+    /// v₁, a₁ and the incremental rotation vectors at `config`: Newmark's relations on the
+    /// increment at the free DOFs, the prescribed motion at the held ones.
     pub(super) fn kinematics(&mut self, config: &Configuration) {
         let n = self.ndof();
         let start = self.step.start.as_ref().expect("begin_step first");
@@ -250,41 +251,53 @@ impl DynamicProblem<'_> {
         w.v1.resize(n, 0.0);
         w.a1.resize(n, 0.0);
         w.theta.resize(config.node_count(), Vector3::zeros());
+        let held = &self.statics.constrained;
+        let nodes = (w.v1.chunks_exact_mut(DOF_PER_NODE))
+            .zip(w.a1.chunks_exact_mut(DOF_PER_NODE))
+            .zip(start.velocity.chunks_exact(DOF_PER_NODE))
+            .zip(start.acceleration.chunks_exact(DOF_PER_NODE))
+            .zip(held.chunks_exact(DOF_PER_NODE))
+            .zip(w.theta.iter_mut());
+        for (node, (((((v1, a1), vn), an), held), theta)) in nodes.enumerate() {
+            let du = config.positions[node] - start.config.positions[node];
+            *theta = log_map(&(config.rotations[node] * start.config.rotations[node].inverse()));
+            let dq = [du.x, du.y, du.z, theta.x, theta.y, theta.z];
+            for k in (0..DOF_PER_NODE).filter(|&k| !held[k]) {
+                v1[k] = c.velocity(dt, dq[k], vn[k], an[k]);
+                a1[k] = c.acceleration(dt, dq[k], vn[k], an[k]);
+            }
+        }
         for node in 0..config.node_count() {
             let o = DOF_PER_NODE * node;
-            let du = config.positions[node] - start.config.positions[node];
-            let theta = log_map(&(config.rotations[node] * start.config.rotations[node].inverse()));
-            w.theta[node] = theta;
-            let prescribed = self
-                .moving_ends
-                .iter()
-                .find(|e| e.node == node)
-                .map(|e| e.motion.at(t1));
-            let turning = prescribed
-                .and_then(|_| self.moving_ends.iter().find(|e| e.node == node))
-                .filter(|_| self.statics.constrained[o + 3])
-                .and_then(|e| e.motion.rotation_at(t1));
-            for k in 0..6 {
-                let i = o + k;
-                let dq = if k < 3 { du[k] } else { theta[k - 3] };
-                if self.statics.constrained[i] {
-                    let (v, a) = match (&prescribed, k < 3) {
-                        (Some(m), true) => (m.velocity_m_per_s[k], m.acceleration_m_per_s2[k]),
-                        (Some(_), false) => turning.map_or((0.0, 0.0), |r| {
-                            (
-                                r.angular_velocity_rad_per_s[k - 3],
-                                r.angular_acceleration_rad_per_s2[k - 3],
-                            )
-                        }),
-                        _ => (0.0, 0.0),
-                    };
-                    w.v1[i] = v;
-                    w.a1[i] = a;
-                } else {
-                    w.v1[i] = c.velocity(dt, dq, start.velocity[i], start.acceleration[i]);
-                    w.a1[i] = c.acceleration(dt, dq, start.velocity[i], start.acceleration[i]);
-                }
+            if self.statics.constrained[o..o + DOF_PER_NODE].contains(&true) {
+                self.held_kinematics(node, t1);
             }
+        }
+    }
+
+    /// v₁, a₁ at the held DOFs of `node` at `t1`: its prescribed motion (translations; the
+    /// rotations when it is clamped and turns), zero without one.
+    fn held_kinematics(&mut self, node: usize, t1: f64) {
+        let o = DOF_PER_NODE * node;
+        let end = self.moving_ends.iter().find(|e| e.node == node);
+        let prescribed = end.map(|e| e.motion.at(t1));
+        let turning = end
+            .filter(|_| self.statics.constrained[o + 3])
+            .and_then(|e| e.motion.rotation_at(t1));
+        let w = &mut self.work;
+        for k in (0..DOF_PER_NODE).filter(|&k| self.statics.constrained[o + k]) {
+            let (v, a) = match (&prescribed, k < 3) {
+                (Some(m), true) => (m.velocity_m_per_s[k], m.acceleration_m_per_s2[k]),
+                (Some(_), false) => turning.map_or((0.0, 0.0), |r| {
+                    (
+                        r.angular_velocity_rad_per_s[k - 3],
+                        r.angular_acceleration_rad_per_s2[k - 3],
+                    )
+                }),
+                _ => (0.0, 0.0),
+            };
+            w.v1[o + k] = v;
+            w.a1[o + k] = a;
         }
     }
 }
