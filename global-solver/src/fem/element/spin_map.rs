@@ -96,32 +96,64 @@ pub(crate) fn b_transpose_times(g: &SpinMap, f: &SVector<f64, 7>) -> Vector9 {
 /// `Bᵀ·K·B` (independent rows and columns) for a 7×7 `K` without forming `B`:
 /// `Y = K·B = K·S − (K₋,₁..₃ + K₋,₄..₆)·Gᵀ`, then `Bᵀ·Y = Sᵀ·Y − G·(Y₁..₃,₋ + Y₄..₆,₋)`, each
 /// column (row) of `Gᵀ` by its non-zero entries: about 340 flops instead of the 1 400 of the
-/// dense 12-column products.
+/// dense 12-column products. Column by column: each column of `Y` is formed
+/// ([`k_times_b_column`]) and turned into the same column of `Bᵀ·Y` at once, so `Y` is never
+/// stored (nor zeroed) as a 7×9 matrix; every entry is the same expression as in the
+/// matrix form.
 #[inline(always)]
 pub(crate) fn b_transpose_k_b(g: &SpinMap, k: &SMatrix<f64, 7, 7>) -> Matrix9 {
     let ksum = k.fixed_columns::<3>(1) + k.fixed_columns::<3>(4);
-    let mut y = SMatrix::<f64, 7, 9>::zeros();
-    for r in 0..7 {
-        y[(r, 0)] = -k[(r, 0)];
-        y[(r, 1)] = -(g.g01 * ksum[(r, 0)] + g.g21 * ksum[(r, 2)]);
-        y[(r, 2)] = -(g.g02 * ksum[(r, 0)] + g.g12 * ksum[(r, 1)]);
-        for i in 0..3 {
-            y[(r, 3 + i)] = k[(r, 1 + i)] - g.spin[0][i] * ksum[(r, 0)];
-            y[(r, 6 + i)] = k[(r, 4 + i)] - g.spin[1][i] * ksum[(r, 0)];
-        }
-    }
-    let ysum = y.fixed_rows::<3>(1) + y.fixed_rows::<3>(4);
     let mut out = Matrix9::zeros();
     for c in 0..9 {
-        out[(0, c)] = -y[(0, c)];
-        out[(1, c)] = -(g.g01 * ysum[(0, c)] + g.g21 * ysum[(2, c)]);
-        out[(2, c)] = -(g.g02 * ysum[(0, c)] + g.g12 * ysum[(1, c)]);
+        let y = k_times_b_column(g, k, &ksum, c);
+        let ysum = [y[1] + y[4], y[2] + y[5], y[3] + y[6]];
+        out[(0, c)] = -y[0];
+        out[(1, c)] = -(g.g01 * ysum[0] + g.g21 * ysum[2]);
+        out[(2, c)] = -(g.g02 * ysum[0] + g.g12 * ysum[1]);
         for i in 0..3 {
-            out[(3 + i, c)] = y[(1 + i, c)] - g.spin[0][i] * ysum[(0, c)];
-            out[(6 + i, c)] = y[(4 + i, c)] - g.spin[1][i] * ysum[(0, c)];
+            out[(3 + i, c)] = y[1 + i] - g.spin[0][i] * ysum[0];
+            out[(6 + i, c)] = y[4 + i] - g.spin[1][i] * ysum[0];
         }
     }
     out
+}
+
+/// Column `c` (an independent variable) of `Y = K·B = K·S − (K₋,₁..₃ + K₋,₄..₆)·Gᵀ`, with
+/// `ksum = K₋,₁..₃ + K₋,₄..₆`: `S` selects `−ū` at column 0 and the nodal spins at 3..9, and
+/// `Gᵀ`'s column `c` has its non-zero entries only.
+#[inline(always)]
+fn k_times_b_column(
+    g: &SpinMap,
+    k: &SMatrix<f64, 7, 7>,
+    ksum: &SMatrix<f64, 7, 3>,
+    c: usize,
+) -> [f64; 7] {
+    let mut y = [0.0; 7];
+    match c {
+        0 => {
+            for (r, y) in y.iter_mut().enumerate() {
+                *y = -k[(r, 0)];
+            }
+        }
+        1 => {
+            for (r, y) in y.iter_mut().enumerate() {
+                *y = -(g.g01 * ksum[(r, 0)] + g.g21 * ksum[(r, 2)]);
+            }
+        }
+        2 => {
+            for (r, y) in y.iter_mut().enumerate() {
+                *y = -(g.g02 * ksum[(r, 0)] + g.g12 * ksum[(r, 1)]);
+            }
+        }
+        _ => {
+            let s = g.spin[(c - 3) / 3][(c - 3) % 3];
+            let kc = k.column(c - 2);
+            for (r, y) in y.iter_mut().enumerate() {
+                *y = kc[r] - s * ksum[(r, 0)];
+            }
+        }
+    }
+    y
 }
 
 /// `K −= Q·Gᵀ` at the independent rows and columns, where `Q` stacks the skew matrices of the
@@ -166,6 +198,56 @@ mod tests {
             g02: -0.21,
             g12: 0.5,
             spin: [[0.45, -0.12, 0.07], [0.52, 0.09, -0.11]],
+        }
+    }
+
+    /// The previous `Bᵀ·K·B`, with `Y = K·B` stored as a 7×9 matrix.
+    fn b_transpose_k_b_stored(g: &SpinMap, k: &SMatrix<f64, 7, 7>) -> Matrix9 {
+        let ksum = k.fixed_columns::<3>(1) + k.fixed_columns::<3>(4);
+        let mut y = SMatrix::<f64, 7, 9>::zeros();
+        for r in 0..7 {
+            y[(r, 0)] = -k[(r, 0)];
+            y[(r, 1)] = -(g.g01 * ksum[(r, 0)] + g.g21 * ksum[(r, 2)]);
+            y[(r, 2)] = -(g.g02 * ksum[(r, 0)] + g.g12 * ksum[(r, 1)]);
+            for i in 0..3 {
+                y[(r, 3 + i)] = k[(r, 1 + i)] - g.spin[0][i] * ksum[(r, 0)];
+                y[(r, 6 + i)] = k[(r, 4 + i)] - g.spin[1][i] * ksum[(r, 0)];
+            }
+        }
+        let ysum = y.fixed_rows::<3>(1) + y.fixed_rows::<3>(4);
+        let mut out = Matrix9::zeros();
+        for c in 0..9 {
+            out[(0, c)] = -y[(0, c)];
+            out[(1, c)] = -(g.g01 * ysum[(0, c)] + g.g21 * ysum[(2, c)]);
+            out[(2, c)] = -(g.g02 * ysum[(0, c)] + g.g12 * ysum[(1, c)]);
+            for i in 0..3 {
+                out[(3 + i, c)] = y[(1 + i, c)] - g.spin[0][i] * ysum[(0, c)];
+                out[(6 + i, c)] = y[(4 + i, c)] - g.spin[1][i] * ysum[(0, c)];
+            }
+        }
+        out
+    }
+
+    /// Issue 18: `Bᵀ·K·B` column by column is the stored-`Y` version bit for bit (signed
+    /// zeros included: `K` has exact zeros of both signs).
+    #[test]
+    fn column_by_column_b_transpose_k_b_is_the_stored_version_bit_for_bit() {
+        let g = sample();
+        let k = SMatrix::<f64, 7, 7>::from_fn(|r, c| match (r * 7 + c) % 9 {
+            0 => 0.0,
+            4 => -0.0,
+            n => ((n * 13 + r) as f64 * 0.613).sin() * 10f64.powi((r + c) as i32 % 5),
+        });
+        let expected = b_transpose_k_b_stored(&g, &k);
+        let got = b_transpose_k_b(&g, &k);
+        for r in 0..9 {
+            for c in 0..9 {
+                assert_eq!(
+                    got[(r, c)].to_bits(),
+                    expected[(r, c)].to_bits(),
+                    "({r}, {c})"
+                );
+            }
         }
     }
 
