@@ -8,7 +8,7 @@ use super::excitation::HarmonicForce;
 use super::stored_energy::{
     assembled_strain_energy_j, friction_spring_energy_j, seabed_normal_energy_j,
 };
-use super::work_by_kind::{ForcesByKind, Kind};
+use super::work_by_kind::{ForcesByKind, Kind, Reach};
 use super::DynamicProblem;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
@@ -188,9 +188,12 @@ impl EnergyBalance {
         let n = s.velocity.len();
         let a0 = p.damping.mass_coefficient_per_s;
         let held = &p.statics.constrained;
-        self.stiffness_force.clear();
         match &p.damping.stiffness_part {
-            Some(k) => self.stiffness_force.extend_from_slice(k.committed_force()),
+            Some(k) => {
+                self.stiffness_force.clear();
+                self.stiffness_force.extend_from_slice(k.committed_force());
+            }
+            // Zero from its first sizing: swapped only with the snapshot's, zero too.
             None => self.stiffness_force.resize(n, 0.0),
         }
         self.forces_now.evaluate(
@@ -207,14 +210,16 @@ impl EnergyBalance {
         let k1 = 0.5 * dot(&s.velocity, &self.mv1);
         // The support force: the step's residual at the held DOFs; at the start state (whose
         // evaluation has no inertia) M·a + C·v + f_int − f_ext.
+        // (Every entry written: the buffer is the one of two steps ago.)
         let mut support_force = std::mem::take(&mut self.support_now);
-        support_force.clear();
         support_force.resize(n, 0.0);
         if let Some(prev) = &self.previous {
             for (i, f) in support_force.iter_mut().enumerate() {
-                if held[i] {
-                    *f = view.assembly.residual[i];
-                }
+                *f = if held[i] {
+                    view.assembly.residual[i]
+                } else {
+                    0.0
+                };
             }
             self.mv0.resize(n, 0.0);
             p.mass_times(&prev.velocity, &mut self.mv0);
@@ -244,9 +249,11 @@ impl EnergyBalance {
             let mut ma = vec![0.0; n];
             p.mass_times(&s.acceleration, &mut ma);
             for (i, f) in support_force.iter_mut().enumerate() {
-                if held[i] {
-                    *f = ma[i] + a0 * self.mv1[i] + self.stiffness_force[i] + s.static_residual[i];
-                }
+                *f = if held[i] {
+                    ma[i] + a0 * self.mv1[i] + self.stiffness_force[i] + s.static_residual[i]
+                } else {
+                    0.0
+                };
             }
             self.totals.kinetic_start_j = k1;
         }
@@ -260,8 +267,7 @@ impl EnergyBalance {
                 prev.velocity.clone_from(&s.velocity);
                 prev.static_residual.clone_from(&s.static_residual);
                 self.support_now = std::mem::replace(&mut prev.support_force, support_force);
-                prev.stiffness_damping_force
-                    .clone_from(&self.stiffness_force);
+                std::mem::swap(&mut prev.stiffness_damping_force, &mut self.stiffness_force);
             }
             None => {
                 self.previous = Some(EnergySnapshot {
@@ -297,14 +303,25 @@ impl EnergyBalance {
 
     /// The trapezoidal work of every kind of force over the step `self.dq`, between the
     /// forces of the last state (`forces_before`) and of this one (`forces_now`).
+    ///
+    /// Only the DOFs where either force may be non-zero ([`Reach`]) are summed, in their
+    /// order: the terms left out are ±0 (finite Δq), which change no partial sum but the sign
+    /// of a zero one, and a total `+0.0 + (±0)` is `+0.0` (a total is never −0.0), so the
+    /// totals are those of the sum over every DOF bit for bit.
     fn record_work_by_kind(&mut self) {
         let work = |k: Kind| -> f64 {
             let (a, b) = (self.forces_before.of(k), self.forces_now.of(k));
-            self.dq
-                .iter()
-                .zip(a.iter().zip(b))
-                .map(|(d, (f0, f1))| d * 0.5 * (f0 + f1))
-                .sum()
+            let term = |i: usize| self.dq[i] * 0.5 * (a[i] + b[i]);
+            match self.forces_before.reach(k).max(self.forces_now.reach(k)) {
+                Reach::Nowhere => 0.0,
+                Reach::Vertical => (2..self.dq.len()).step_by(DOF_PER_NODE).map(term).sum(),
+                Reach::Anywhere => self
+                    .dq
+                    .iter()
+                    .zip(a.iter().zip(b))
+                    .map(|(d, (f0, f1))| d * 0.5 * (f0 + f1))
+                    .sum(),
+            }
         };
         let w = [
             Kind::Gravity,
@@ -406,7 +423,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 
 /// The step's increments, 6 per node: Δx and the spatial rotation vector log(R₁·R₀ᵀ).
 fn increments(from: &Configuration, to: &Configuration, dq: &mut Vec<f64>) {
-    dq.clear();
+    // Every entry is written below: sized, not zeroed.
     dq.resize(DOF_PER_NODE * to.node_count(), 0.0);
     for n in 0..to.node_count() {
         let o = DOF_PER_NODE * n;

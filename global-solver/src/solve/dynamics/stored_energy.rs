@@ -157,6 +157,27 @@ pub fn seabed_normal_energy_j(
     config: &Configuration,
     contact_length_m: Option<&[f64]>,
 ) -> f64 {
+    seabed_normal_energy_with(line, config, contact_length_m, true)
+}
+
+/// How far below a plane seabed both ends of the element `shape` must be for all of it to
+/// penetrate, m: its bow bound `4/27·L·(|t₁ − e| + |t₂ − e|)` (the distance between the curve
+/// and its chord, [`crate::loads::seabed::hermite`]; the chord's gap is linear) and a margin
+/// for the round-off of the gaps (10⁻⁶ m, against ~10⁻¹² m at 10³ m from the origin).
+fn penetration_bound_m(shape: &HermiteShape) -> f64 {
+    let tangents = (shape.t[0] - shape.chord).norm() + (shape.t[1] - shape.chord).norm();
+    4.0 / 27.0 * shape.length_m * tangents + 1e-6
+}
+
+/// [`seabed_normal_energy_j`]; `bounds`: an element whose ends are below a plane seabed by
+/// more than [`penetration_bound_m`] is taken as penetrating over its whole length without
+/// sampling its gap (the same interval, so the same energy bit for bit).
+fn seabed_normal_energy_with(
+    line: &LineModel,
+    config: &Configuration,
+    contact_length_m: Option<&[f64]>,
+    bounds: bool,
+) -> f64 {
     let Some(sb) = &line.seabed else { return 0.0 };
     let mut intervals = Vec::with_capacity(2);
     let mut total = 0.0;
@@ -178,12 +199,19 @@ pub fn seabed_normal_energy_j(
         let offset = sb.load.offset_m(e.contact_diameter_m);
         let c = sb.load.normal_stiffness_n_per_m3 * e.contact_diameter_m;
         let gap = |xi: f64| sb.surface.clearance(&shape.point(xi)).gap_m - offset;
+        let ends = [gap(0.0), gap(1.0)];
         // Over a plane the chord's gap is linear and the Hermite curve stays within
         // L·(|H₁₀| + |H₁₁|)·|t_a − e| ≤ 0.6·L of it: such an element is clear.
-        if sb.surface.is_plane() && gap(0.0).min(gap(1.0)) > 0.6 * shape.length_m {
+        if sb.surface.is_plane() && ends[0].min(ends[1]) > 0.6 * shape.length_m {
             continue;
         }
-        crate::loads::seabed::hermite::penetrating_intervals(&gap, &mut intervals);
+        if bounds && sb.surface.is_plane() && ends[0].max(ends[1]) < -penetration_bound_m(&shape) {
+            // Wholly penetrating: the one interval the sampling finds (no sign change).
+            intervals.clear();
+            intervals.push((0.0, 1.0));
+        } else {
+            crate::loads::seabed::hermite::penetrating_intervals(&gap, &mut intervals);
+        }
         for &(a, b) in &intervals {
             let half = 0.5 * (b - a);
             for &(z, w) in &GAUSS4 {
@@ -256,7 +284,7 @@ mod tests {
     use super::*;
     use crate::fem::element::{CorotatedFrame, ElementNodes, GAUSS_XI};
     use crate::fem::state::LineState;
-    use crate::fem::test_models::deformed_catenary;
+    use crate::fem::test_models::{deformed_catenary, seabed_catenary};
     use crate::solve::statics::{NewtonSystem, StaticProblem};
 
     /// Strain energy of the line at `config` with the element history `states` (the committed
@@ -315,5 +343,38 @@ mod tests {
             (assembled - reference).abs() <= 1e-12 * reference,
             "{assembled} J vs {reference} J"
         );
+    }
+
+    /// The penalty energy with the wholly penetrating elements taken whole (no sampling)
+    /// equals the sampled one bit for bit, on a flat and an inclined seabed with the line
+    /// lowered by up to 3 m (elements wholly in, partly in, and at the bound's margin) and its
+    /// nodes turned (curved Hermite shapes).
+    #[test]
+    fn wholly_penetrating_elements_keep_the_sampled_energy() {
+        let shapes = [
+            serde_json::json!({"kind": "flat"}),
+            serde_json::json!({"kind": "plane", "slope_direction_deg": 30.0, "slope_angle_deg": 3.0}),
+        ];
+        for shape in shapes {
+            let (line, start) = seabed_catenary(60, shape);
+            for k in 0..13 {
+                let mut config = start.clone();
+                let dz = -0.25 * k as f64;
+                let delta: Vec<f64> = (0..line.dof_count())
+                    .map(|i| match i % 6 {
+                        2 => dz,
+                        0 | 1 => 0.0,
+                        _ => 2e-3 * k as f64 * (0.37 * i as f64).sin(),
+                    })
+                    .collect();
+                config.apply(&delta, 1.0);
+                let fast = seabed_normal_energy_with(&line, &config, None, true);
+                let full = seabed_normal_energy_with(&line, &config, None, false);
+                assert_eq!(fast.to_bits(), full.to_bits(), "lowered {dz} m");
+                if k > 4 {
+                    assert!(full > 0.0, "the line penetrates: {full} J");
+                }
+            }
+        }
     }
 }

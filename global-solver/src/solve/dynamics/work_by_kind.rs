@@ -36,16 +36,67 @@ pub enum Kind {
 /// Number of [`Kind`]s.
 pub const KINDS: usize = 8;
 
+/// The DOFs where the force of a kind may be non-zero (it is +0.0 at the others).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Default)]
+pub enum Reach {
+    /// Zero everywhere (no load of the kind on the line).
+    #[default]
+    Nowhere,
+    /// The vertical (z) translations only: the weight and the still-water buoyancy.
+    Vertical,
+    /// Any DOF.
+    Anywhere,
+}
+
 /// One force vector per [`Kind`] (index `kind as usize`).
 #[derive(Debug, Clone, Default)]
 pub struct ForcesByKind {
     pub kinds: [Vec<f64>; KINDS],
+    /// Where each kind may be non-zero in the last evaluation.
+    reach: [Reach; KINDS],
 }
 
 impl ForcesByKind {
     /// The force of `kind`.
     pub fn of(&self, kind: Kind) -> &[f64] {
         &self.kinds[kind as usize]
+    }
+
+    /// Where the force of `kind` may be non-zero ([`Reach`]).
+    pub fn reach(&self, kind: Kind) -> Reach {
+        self.reach[kind as usize]
+    }
+
+    /// Size every kind to `n` DOFs and zero what the evaluation accumulates into: the z
+    /// entries of the weight and buoyancy (their other entries are never written), the
+    /// point loads, end springs and friction when the line has them; the sea, internal and
+    /// (with a seabed) seabed normal forces are written whole, the kinds the line has none
+    /// of stay zero from their first sizing. Sets [`Self::reach`].
+    fn prepare(&mut self, n: usize, point_loads: bool, end_springs: bool, seabed: (bool, bool)) {
+        use Reach::{Anywhere, Nowhere, Vertical};
+        let reach = |present: bool| if present { Anywhere } else { Nowhere };
+        self.reach[Kind::Gravity as usize] = Vertical;
+        self.reach[Kind::Buoyancy as usize] = Vertical;
+        self.reach[Kind::PointLoads as usize] = reach(point_loads);
+        self.reach[Kind::SeabedNormal as usize] = reach(seabed.0);
+        self.reach[Kind::SeabedFriction as usize] = reach(seabed.0 && seabed.1);
+        self.reach[Kind::EndSprings as usize] = reach(end_springs);
+        self.reach[Kind::Sea as usize] = Anywhere;
+        self.reach[Kind::Internal as usize] = Anywhere;
+        let accumulated = [Kind::PointLoads, Kind::EndSprings, Kind::SeabedFriction];
+        for (k, v) in self.kinds.iter_mut().enumerate() {
+            if v.len() != n {
+                v.clear();
+                v.resize(n, 0.0);
+            } else if self.reach[k] == Vertical {
+                v.iter_mut()
+                    .skip(2)
+                    .step_by(DOF_PER_NODE)
+                    .for_each(|x| *x = 0.0);
+            } else if self.reach[k] == Anywhere && accumulated.iter().any(|&a| a as usize == k) {
+                v.fill(0.0);
+            }
+        }
     }
 
     /// Evaluate every kind at `config` and time `time_s` of `p` (its committed history: call
@@ -64,10 +115,16 @@ impl ForcesByKind {
     ) {
         let line = p.statics.line;
         let n = line.dof_count();
-        for v in &mut self.kinds {
-            v.clear();
-            v.resize(n, 0.0);
-        }
+        let seabed = line.seabed.as_ref();
+        self.prepare(
+            n,
+            !line.point_loads.is_empty() || !harmonic.is_empty(),
+            line.ends.iter().any(|e| e.springs.is_some()),
+            (
+                seabed.is_some(),
+                seabed.is_some_and(|sb| sb.load.friction.is_some()),
+            ),
+        );
         self.weight_and_buoyancy(p, config);
         let k = &mut self.kinds[Kind::PointLoads as usize];
         for (l, &f) in line.point_loads.iter().zip(&p.statics.point_load_factors) {
