@@ -310,18 +310,13 @@ impl EnergyBalance {
     /// totals are those of the sum over every DOF bit for bit.
     fn record_work_by_kind(&mut self) {
         let work = |k: Kind| -> f64 {
-            let (a, b) = (self.forces_before.of(k), self.forces_now.of(k));
-            let term = |i: usize| self.dq[i] * 0.5 * (a[i] + b[i]);
-            match self.forces_before.reach(k).max(self.forces_now.reach(k)) {
-                Reach::Nowhere => 0.0,
-                Reach::Vertical => (2..self.dq.len()).step_by(DOF_PER_NODE).map(term).sum(),
-                Reach::Anywhere => self
-                    .dq
-                    .iter()
-                    .zip(a.iter().zip(b))
-                    .map(|(d, (f0, f1))| d * 0.5 * (f0 + f1))
-                    .sum(),
-            }
+            let reach = self.forces_before.reach(k).max(self.forces_now.reach(k));
+            trapezoidal_work(
+                &self.dq,
+                self.forces_before.of(k),
+                self.forces_now.of(k),
+                reach,
+            )
         };
         let w = [
             Kind::Gravity,
@@ -417,6 +412,22 @@ impl EnergyBalance {
     }
 }
 
+/// The trapezoidal work `Σ Δq·½(f₀ + f₁)` of a force `f0` → `f1` over the increments `dq`,
+/// summed in DOF order over the DOFs where either force may be non-zero (`reach`; see
+/// [`EnergyBalance::record_work_by_kind`] for why the others can be left out).
+fn trapezoidal_work(dq: &[f64], f0: &[f64], f1: &[f64], reach: Reach) -> f64 {
+    let term = |i: usize| dq[i] * 0.5 * (f0[i] + f1[i]);
+    match reach {
+        Reach::Nowhere => 0.0,
+        Reach::Vertical => (2..dq.len()).step_by(DOF_PER_NODE).map(term).sum(),
+        Reach::Anywhere => dq
+            .iter()
+            .zip(f0.iter().zip(f1))
+            .map(|(d, (a, b))| d * 0.5 * (a + b))
+            .sum(),
+    }
+}
+
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
@@ -431,5 +442,61 @@ fn increments(from: &Configuration, to: &Configuration, dq: &mut Vec<f64>) {
         let th = crate::fem::rotation::log_map(&(to.rotations[n] * from.rotations[n].inverse()));
         dq[o..o + 3].copy_from_slice(dx.as_slice());
         dq[o + 3..o + 6].copy_from_slice(th.as_slice());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The work summed over a kind's reach only, added to running totals, equals the sum over
+    /// every DOF bit for bit: forces zero (+0.0 and −0.0) off the z DOFs or everywhere,
+    /// increments of both signs, totals starting at +0.0 and accumulated over several steps.
+    #[test]
+    fn work_over_the_reach_is_the_full_sum() {
+        let n = 6 * 7;
+        let full = |dq: &[f64], f0: &[f64], f1: &[f64]| -> f64 {
+            dq.iter()
+                .zip(f0.iter().zip(f1))
+                .map(|(d, (a, b))| d * 0.5 * (a + b))
+                .sum()
+        };
+        let (mut reach_total, mut full_total) = ([0.0; 3], [0.0; 3]);
+        for step in 0..5 {
+            let dq: Vec<f64> = (0..n)
+                .map(|i| (0.7 * (i + step) as f64).sin() * 1e-3)
+                .collect();
+            let wave = |i: usize, s: usize| 1e3 * (0.31 * (i * 3 + s) as f64).cos();
+            let vertical = |s: usize| -> Vec<f64> {
+                (0..n)
+                    .map(|i| match i % 6 {
+                        2 => wave(i, s),
+                        1 => -0.0,
+                        _ => 0.0,
+                    })
+                    .collect()
+            };
+            let zeros: Vec<f64> = (0..n)
+                .map(|i| if i % 2 == 0 { 0.0 } else { -0.0 })
+                .collect();
+            let any: Vec<Vec<f64>> = (0..2)
+                .map(|s| (0..n).map(|i| wave(i, s + step)).collect())
+                .collect();
+            let cases = [
+                (vertical(step), vertical(step + 1), Reach::Vertical),
+                (zeros.clone(), zeros.clone(), Reach::Nowhere),
+                (any[0].clone(), any[1].clone(), Reach::Anywhere),
+            ];
+            for (c, (f0, f1, reach)) in cases.iter().enumerate() {
+                reach_total[c] += trapezoidal_work(&dq, f0, f1, *reach);
+                full_total[c] += full(&dq, f0, f1);
+                assert_eq!(
+                    reach_total[c].to_bits(),
+                    full_total[c].to_bits(),
+                    "{reach:?}"
+                );
+            }
+        }
+        assert!(reach_total[0] != 0.0 && reach_total[2] != 0.0);
     }
 }
