@@ -8,7 +8,7 @@ use super::excitation::HarmonicForce;
 use super::stored_energy::{
     assembled_strain_energy_j, friction_spring_energy_j, seabed_normal_energy_j,
 };
-use super::work_by_kind::{ForcesByKind, Kind};
+use super::work_by_kind::{ForcesByKind, Kind, Reach};
 use super::DynamicProblem;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
@@ -188,9 +188,12 @@ impl EnergyBalance {
         let n = s.velocity.len();
         let a0 = p.damping.mass_coefficient_per_s;
         let held = &p.statics.constrained;
-        self.stiffness_force.clear();
         match &p.damping.stiffness_part {
-            Some(k) => self.stiffness_force.extend_from_slice(k.committed_force()),
+            Some(k) => {
+                self.stiffness_force.clear();
+                self.stiffness_force.extend_from_slice(k.committed_force());
+            }
+            // Zero from its first sizing: swapped only with the snapshot's, zero too.
             None => self.stiffness_force.resize(n, 0.0),
         }
         self.forces_now.evaluate(
@@ -207,14 +210,16 @@ impl EnergyBalance {
         let k1 = 0.5 * dot(&s.velocity, &self.mv1);
         // The support force: the step's residual at the held DOFs; at the start state (whose
         // evaluation has no inertia) M·a + C·v + f_int − f_ext.
+        // (Every entry written: the buffer is the one of two steps ago.)
         let mut support_force = std::mem::take(&mut self.support_now);
-        support_force.clear();
         support_force.resize(n, 0.0);
         if let Some(prev) = &self.previous {
             for (i, f) in support_force.iter_mut().enumerate() {
-                if held[i] {
-                    *f = view.assembly.residual[i];
-                }
+                *f = if held[i] {
+                    view.assembly.residual[i]
+                } else {
+                    0.0
+                };
             }
             self.mv0.resize(n, 0.0);
             p.mass_times(&prev.velocity, &mut self.mv0);
@@ -244,9 +249,11 @@ impl EnergyBalance {
             let mut ma = vec![0.0; n];
             p.mass_times(&s.acceleration, &mut ma);
             for (i, f) in support_force.iter_mut().enumerate() {
-                if held[i] {
-                    *f = ma[i] + a0 * self.mv1[i] + self.stiffness_force[i] + s.static_residual[i];
-                }
+                *f = if held[i] {
+                    ma[i] + a0 * self.mv1[i] + self.stiffness_force[i] + s.static_residual[i]
+                } else {
+                    0.0
+                };
             }
             self.totals.kinetic_start_j = k1;
         }
@@ -260,8 +267,7 @@ impl EnergyBalance {
                 prev.velocity.clone_from(&s.velocity);
                 prev.static_residual.clone_from(&s.static_residual);
                 self.support_now = std::mem::replace(&mut prev.support_force, support_force);
-                prev.stiffness_damping_force
-                    .clone_from(&self.stiffness_force);
+                std::mem::swap(&mut prev.stiffness_damping_force, &mut self.stiffness_force);
             }
             None => {
                 self.previous = Some(EnergySnapshot {
@@ -297,14 +303,20 @@ impl EnergyBalance {
 
     /// The trapezoidal work of every kind of force over the step `self.dq`, between the
     /// forces of the last state (`forces_before`) and of this one (`forces_now`).
+    ///
+    /// Only the DOFs where either force may be non-zero ([`Reach`]) are summed, in their
+    /// order: the terms left out are ±0 (finite Δq), which change no partial sum but the sign
+    /// of a zero one, and a total `+0.0 + (±0)` is `+0.0` (a total is never −0.0), so the
+    /// totals are those of the sum over every DOF bit for bit.
     fn record_work_by_kind(&mut self) {
         let work = |k: Kind| -> f64 {
-            let (a, b) = (self.forces_before.of(k), self.forces_now.of(k));
-            self.dq
-                .iter()
-                .zip(a.iter().zip(b))
-                .map(|(d, (f0, f1))| d * 0.5 * (f0 + f1))
-                .sum()
+            let reach = self.forces_before.reach(k).max(self.forces_now.reach(k));
+            trapezoidal_work(
+                &self.dq,
+                self.forces_before.of(k),
+                self.forces_now.of(k),
+                reach,
+            )
         };
         let w = [
             Kind::Gravity,
@@ -400,13 +412,29 @@ impl EnergyBalance {
     }
 }
 
+/// The trapezoidal work `Σ Δq·½(f₀ + f₁)` of a force `f0` → `f1` over the increments `dq`,
+/// summed in DOF order over the DOFs where either force may be non-zero (`reach`; see
+/// [`EnergyBalance::record_work_by_kind`] for why the others can be left out).
+fn trapezoidal_work(dq: &[f64], f0: &[f64], f1: &[f64], reach: Reach) -> f64 {
+    let term = |i: usize| dq[i] * 0.5 * (f0[i] + f1[i]);
+    match reach {
+        Reach::Nowhere => 0.0,
+        Reach::Vertical => (2..dq.len()).step_by(DOF_PER_NODE).map(term).sum(),
+        Reach::Anywhere => dq
+            .iter()
+            .zip(f0.iter().zip(f1))
+            .map(|(d, (a, b))| d * 0.5 * (a + b))
+            .sum(),
+    }
+}
+
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// The step's increments, 6 per node: Δx and the spatial rotation vector log(R₁·R₀ᵀ).
 fn increments(from: &Configuration, to: &Configuration, dq: &mut Vec<f64>) {
-    dq.clear();
+    // Every entry is written below: sized, not zeroed.
     dq.resize(DOF_PER_NODE * to.node_count(), 0.0);
     for n in 0..to.node_count() {
         let o = DOF_PER_NODE * n;
@@ -414,5 +442,61 @@ fn increments(from: &Configuration, to: &Configuration, dq: &mut Vec<f64>) {
         let th = crate::fem::rotation::log_map(&(to.rotations[n] * from.rotations[n].inverse()));
         dq[o..o + 3].copy_from_slice(dx.as_slice());
         dq[o + 3..o + 6].copy_from_slice(th.as_slice());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The work summed over a kind's reach only, added to running totals, equals the sum over
+    /// every DOF bit for bit: forces zero (+0.0 and −0.0) off the z DOFs or everywhere,
+    /// increments of both signs, totals starting at +0.0 and accumulated over several steps.
+    #[test]
+    fn work_over_the_reach_is_the_full_sum() {
+        let n = 6 * 7;
+        let full = |dq: &[f64], f0: &[f64], f1: &[f64]| -> f64 {
+            dq.iter()
+                .zip(f0.iter().zip(f1))
+                .map(|(d, (a, b))| d * 0.5 * (a + b))
+                .sum()
+        };
+        let (mut reach_total, mut full_total) = ([0.0; 3], [0.0; 3]);
+        for step in 0..5 {
+            let dq: Vec<f64> = (0..n)
+                .map(|i| (0.7 * (i + step) as f64).sin() * 1e-3)
+                .collect();
+            let wave = |i: usize, s: usize| 1e3 * (0.31 * (i * 3 + s) as f64).cos();
+            let vertical = |s: usize| -> Vec<f64> {
+                (0..n)
+                    .map(|i| match i % 6 {
+                        2 => wave(i, s),
+                        1 => -0.0,
+                        _ => 0.0,
+                    })
+                    .collect()
+            };
+            let zeros: Vec<f64> = (0..n)
+                .map(|i| if i % 2 == 0 { 0.0 } else { -0.0 })
+                .collect();
+            let any: Vec<Vec<f64>> = (0..2)
+                .map(|s| (0..n).map(|i| wave(i, s + step)).collect())
+                .collect();
+            let cases = [
+                (vertical(step), vertical(step + 1), Reach::Vertical),
+                (zeros.clone(), zeros.clone(), Reach::Nowhere),
+                (any[0].clone(), any[1].clone(), Reach::Anywhere),
+            ];
+            for (c, (f0, f1, reach)) in cases.iter().enumerate() {
+                reach_total[c] += trapezoidal_work(&dq, f0, f1, *reach);
+                full_total[c] += full(&dq, f0, f1);
+                assert_eq!(
+                    reach_total[c].to_bits(),
+                    full_total[c].to_bits(),
+                    "{reach:?}"
+                );
+            }
+        }
+        assert!(reach_total[0] != 0.0 && reach_total[2] != 0.0);
     }
 }
