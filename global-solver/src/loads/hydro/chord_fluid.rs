@@ -63,6 +63,12 @@ pub trait ChordFluid {
     /// Fluid kinematics at the chord point ξ at position `x`; with `gradients`, also their
     /// gradients with respect to position.
     fn kinematics(&self, xi: f64, x: &Vector3<f64>, gradients: bool) -> ChordPointFluid;
+    /// Whether the kinematics may have position gradients; false when they are exact zeros
+    /// everywhere ([`StillWater`]), so the tangent leaves their terms out without testing.
+    #[inline]
+    fn may_have_gradients(&self) -> bool {
+        true
+    }
 }
 
 /// The sea evaluated at the point itself.
@@ -142,6 +148,11 @@ impl ChordFluid for StillWater {
             velocity_gradient: Matrix3::zeros(),
             acceleration_gradient: Matrix3::zeros(),
         }
+    }
+
+    #[inline]
+    fn may_have_gradients(&self) -> bool {
+        false
     }
 }
 

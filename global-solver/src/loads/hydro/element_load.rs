@@ -334,6 +334,7 @@ pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
                 wg,
                 n,
                 fluid: &fl,
+                fluid_gradients: fluid.may_have_gradients(),
                 load: &pl,
             };
             let chord = ChordGeometry {
@@ -361,13 +362,15 @@ const SIGMA: [f64; 2] = [-1.0, 1.0];
 
 /// One Gauss point of the wet part: its abscissa `r` on the wet part and weight `w` (on
 /// [0, 1]), the weight `wg = w·span·L` of the chord integral, the shape functions N_a, the
-/// fluid there and the Morison load per length.
+/// fluid there (whether its source may have position gradients at all) and the Morison load
+/// per length.
 struct GaussPointLoad<'a> {
     r: f64,
     w: f64,
     wg: f64,
     n: [f64; 2],
     fluid: &'a super::chord_fluid::ChordPointFluid,
+    fluid_gradients: bool,
     load: &'a super::morison::PointLoad,
 }
 
@@ -426,9 +429,10 @@ fn add_position_derivative_whole_chord(
     let f = pl.force_n_per_m;
     let d_t = pl.d_force_d_tangent * c.p / c.length;
     // A uniform fluid (still water, a uniform current, the cached waves) has no gradients:
-    // their terms are exact zeros and are left out (the same numbers).
-    let velocity_gradient = fl.velocity_gradient != Matrix3::zeros();
-    let acceleration_gradient = fl.acceleration_gradient != Matrix3::zeros();
+    // their terms are exact zeros and are left out (the same numbers); a source without
+    // gradients anywhere is not even tested.
+    let velocity_gradient = g.fluid_gradients && fl.velocity_gradient != Matrix3::zeros();
+    let acceleration_gradient = g.fluid_gradients && fl.acceleration_gradient != Matrix3::zeros();
     if !velocity_gradient && !acceleration_gradient {
         // Then node 1's block is exactly minus node 2's (σ₁ = −σ₂ = −1 only flips the signs
         // of dw and df), so each is formed once: the same numbers with half the operations.

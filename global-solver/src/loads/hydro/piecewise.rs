@@ -58,6 +58,10 @@ impl<F: ChordFluid + ?Sized> ChordFluid for SubChordFluid<'_, F> {
             ..k
         }
     }
+
+    fn may_have_gradients(&self) -> bool {
+        self.inner.may_have_gradients()
+    }
 }
 
 /// Parameters ξ ∈ (0, 1), increasing, where the chord from height `z1` to `z2` crosses one
