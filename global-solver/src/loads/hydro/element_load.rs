@@ -262,8 +262,8 @@ pub fn element_load<F: ChordFluid + ?Sized>(
 
 /// [`element_load()`] written into `out` (every field set): the dynamics keeps one load
 /// buffer instead of moving a 117-number result per element. With [`Want::Residual`] the
-/// derivatives `options` asks for are left zero (the fluid is still evaluated as `options`
-/// says, so the force is the same bit for bit).
+/// derivatives are not formed and keep what `out` held (the fluid is still evaluated as
+/// `options` says, so the force is the same bit for bit).
 pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
     section: &MorisonSection,
     chord: &ChordMotion,
@@ -272,7 +272,15 @@ pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
     want: Want,
     out: &mut ElementHydroLoad,
 ) {
-    *out = ElementHydroLoad::zero();
+    if want.tangent() {
+        *out = ElementHydroLoad::zero();
+    } else {
+        // Every field of ElementHydroLoad::zero() but the derivatives.
+        out.force_n = SVector::zeros();
+        out.added_mass_kg = SMatrix::zeros();
+        out.wet_interval = [0.0, 0.0];
+        out.wet_length_m = 0.0;
+    }
     let [x1, x2] = &chord.position_m;
     let [v1, v2] = &chord.velocity_m_per_s;
     let d = x2 - x1;
@@ -489,4 +497,60 @@ pub fn added_mass_matrix(
         }
     }
     m
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::loads::hydro::{DirectFluid, SeaState};
+
+    /// A residual-only evaluation into a buffer that holds another element's load gives the
+    /// force, wet part and added mass of a tangent evaluation into a clean buffer, bit for bit.
+    #[test]
+    fn a_residual_into_a_used_buffer_is_the_tangents_force() {
+        let sea = SeaState::still_water(100.0);
+        let fluid = DirectFluid::new(&sea, 0.0);
+        let section = MorisonSection::new(&Default::default(), 0.3, 1025.0);
+        let options = LoadOptions::default();
+        let moving = |x1: Vector3<f64>, x2: Vector3<f64>| ChordMotion {
+            position_m: [x1, x2],
+            velocity_m_per_s: [Vector3::new(0.4, -0.2, 0.1), Vector3::new(-0.3, 0.5, 0.2)],
+        };
+        let used = moving(Vector3::new(0.0, 0.0, -9.0), Vector3::new(1.0, 0.5, -7.0));
+        for chord in [
+            moving(Vector3::new(0.0, 0.0, -5.0), Vector3::new(2.0, 0.1, -4.0)),
+            moving(Vector3::new(0.0, 0.0, -1.0), Vector3::new(1.0, 0.0, 2.0)),
+            moving(Vector3::new(0.0, 0.0, 1.0), Vector3::new(1.0, 0.0, 2.0)),
+        ] {
+            let mut buffer = ElementHydroLoad::zero();
+            element_load_into(
+                &section,
+                &used,
+                &fluid,
+                &options,
+                Want::Tangent,
+                &mut buffer,
+            );
+            element_load_into(
+                &section,
+                &chord,
+                &fluid,
+                &options,
+                Want::Residual,
+                &mut buffer,
+            );
+            let tangent = element_load(&section, &chord, &fluid, &options);
+            let bits = |h: &ElementHydroLoad| {
+                let values = h
+                    .force_n
+                    .iter()
+                    .chain(&h.added_mass_kg)
+                    .chain(&h.wet_interval);
+                let mut v: Vec<u64> = values.map(|x| x.to_bits()).collect();
+                v.push(h.wet_length_m.to_bits());
+                v
+            };
+            assert_eq!(bits(&buffer), bits(&tangent));
+        }
+    }
 }
