@@ -40,6 +40,8 @@ use crate::solve::statics::StaticProblem;
 use nalgebra::Vector3;
 
 #[cfg(test)]
+mod mass_tests;
+#[cfg(test)]
 mod observed_system;
 #[cfg(test)]
 mod residual_only_tests;
