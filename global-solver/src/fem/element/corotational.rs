@@ -20,7 +20,7 @@
 //! any axis, as in the in-plane case, and is unchanged when the section axes are relabelled
 //! by a quarter turn. Local rotations `θ̄ᵢ = log(Rᵣᵀ Rgᵢ)`, elongation `ū = lₙ − l₀`.
 
-use super::local::{local_response_for, LocalProperties, LocalResponse};
+use super::local::{local_response_into, LocalProperties, LocalResponse};
 use super::spin_map::{
     b_transpose_k_b, b_transpose_times, subtract_skew_times_spin_map, Matrix9, SpinMap, Vector9,
 };
@@ -212,7 +212,7 @@ pub(crate) fn element_response_with(
 ) {
     let frame = CorotatedFrame::new(nodes);
     let dl = frame.deformations(props.length_m);
-    r.local = local_response_for(props, &dl, committed, trial, want);
+    local_response_into(props, &dl, (committed, trial), want, &mut r.local);
     r.frame = frame.kin.rr;
     r.current_length_m = frame.kin.ln;
     match (want, extra) {

@@ -79,11 +79,29 @@ pub(crate) fn local_response_for(
         gauss_curvature_per_m: [[0.0; 2]; GAUSS_POINTS],
         gauss_moment_nm: [[0.0; 2]; GAUSS_POINTS],
     };
+    local_response_into(props, d, (committed, trial), want, &mut r);
+    r
+}
+
+/// [`local_response_for`] written into `r` (every field overwritten: the force and tangent
+/// zeroed, then the same sums in the same order, so the same numbers bit for bit), for the
+/// element loop that reuses one response instead of copying ≈ 500 bytes per element.
+pub(crate) fn local_response_into(
+    props: &LocalProperties,
+    d: &SVector<f64, 7>,
+    (committed, trial): (
+        &[SectionState; GAUSS_POINTS],
+        &mut [SectionState; GAUSS_POINTS],
+    ),
+    want: Want,
+    r: &mut LocalResponse,
+) {
+    r.force = SVector::zeros();
+    r.tangent = SMatrix::zeros();
     let n = add_axial_and_torsion(props, d, &mut r.force, &mut r.tangent);
     for g in 0..GAUSS_POINTS {
-        add_bending_at_gauss_point(props, d, n, g, &committed[g], &mut trial[g], want, &mut r);
+        add_bending_at_gauss_point(props, d, n, g, &committed[g], &mut trial[g], want, r);
     }
-    r
 }
 
 /// The linear axial and torsion terms, `N = EA·ū/l₀` and `T = GJ·(θ̄₂ₓ − θ̄₁ₓ)/l₀`, into the
