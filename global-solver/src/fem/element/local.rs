@@ -206,6 +206,54 @@ fn add_bending_at_gauss_point(
 mod tests {
     use super::*;
 
+    /// Issue 18: writing into a used response (NaN everywhere) gives the fresh response of
+    /// [`local_response_for`] bit for bit, for the tangent and the residual-only evaluation
+    /// (every field overwritten, the sums started from zero).
+    #[test]
+    fn response_written_in_place_is_the_fresh_response_bit_for_bit() {
+        let props = LocalProperties {
+            length_m: 2.0,
+            ea_n: 1e6,
+            gj_nm2: 5e3,
+            law: SectionLaw::Linear {
+                ei_y_nm2: 1e4,
+                ei_z_nm2: 3e4,
+            },
+            stiffener: None,
+        };
+        let d = SVector::<f64, 7>::from_fn(|i, _| (i as f64 * 0.7 - 1.1) * 1e-3);
+        let bits = |r: &LocalResponse| -> Vec<u64> {
+            let mut v: Vec<u64> = r
+                .force
+                .iter()
+                .chain(r.tangent.iter())
+                .map(|x| x.to_bits())
+                .collect();
+            v.extend(
+                r.gauss_curvature_per_m
+                    .iter()
+                    .flatten()
+                    .map(|x| x.to_bits()),
+            );
+            v.extend(r.gauss_moment_nm.iter().flatten().map(|x| x.to_bits()));
+            v
+        };
+        for want in [Want::Tangent, Want::Residual] {
+            let committed = Default::default();
+            let mut trial_fresh = Default::default();
+            let fresh = local_response_for(&props, &d, &committed, &mut trial_fresh, want);
+            let mut used = LocalResponse {
+                force: SVector::from_element(f64::NAN),
+                tangent: SMatrix::from_element(f64::NAN),
+                gauss_curvature_per_m: [[f64::NAN; 2]; GAUSS_POINTS],
+                gauss_moment_nm: [[f64::NAN; 2]; GAUSS_POINTS],
+            };
+            let mut trial = Default::default();
+            local_response_into(&props, &d, (&committed, &mut trial), want, &mut used);
+            assert_eq!(bits(&used), bits(&fresh), "{want:?}");
+        }
+    }
+
     #[test]
     fn linear_law_gives_classical_beam_stiffness() {
         let props = LocalProperties {
