@@ -79,11 +79,29 @@ pub(crate) fn local_response_for(
         gauss_curvature_per_m: [[0.0; 2]; GAUSS_POINTS],
         gauss_moment_nm: [[0.0; 2]; GAUSS_POINTS],
     };
+    local_response_into(props, d, (committed, trial), want, &mut r);
+    r
+}
+
+/// [`local_response_for`] written into `r` (every field overwritten: the force and tangent
+/// zeroed, then the same sums in the same order, so the same numbers bit for bit), for the
+/// element loop that reuses one response instead of copying ≈ 500 bytes per element.
+pub(crate) fn local_response_into(
+    props: &LocalProperties,
+    d: &SVector<f64, 7>,
+    (committed, trial): (
+        &[SectionState; GAUSS_POINTS],
+        &mut [SectionState; GAUSS_POINTS],
+    ),
+    want: Want,
+    r: &mut LocalResponse,
+) {
+    r.force = SVector::zeros();
+    r.tangent = SMatrix::zeros();
     let n = add_axial_and_torsion(props, d, &mut r.force, &mut r.tangent);
     for g in 0..GAUSS_POINTS {
-        add_bending_at_gauss_point(props, d, n, g, &committed[g], &mut trial[g], want, &mut r);
+        add_bending_at_gauss_point(props, d, n, g, &committed[g], &mut trial[g], want, r);
     }
-    r
 }
 
 /// The linear axial and torsion terms, `N = EA·ū/l₀` and `T = GJ·(θ̄₂ₓ − θ̄₁ₓ)/l₀`, into the
@@ -187,6 +205,54 @@ fn add_bending_at_gauss_point(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Issue 18: writing into a used response (NaN everywhere) gives the fresh response of
+    /// [`local_response_for`] bit for bit, for the tangent and the residual-only evaluation
+    /// (every field overwritten, the sums started from zero).
+    #[test]
+    fn response_written_in_place_is_the_fresh_response_bit_for_bit() {
+        let props = LocalProperties {
+            length_m: 2.0,
+            ea_n: 1e6,
+            gj_nm2: 5e3,
+            law: SectionLaw::Linear {
+                ei_y_nm2: 1e4,
+                ei_z_nm2: 3e4,
+            },
+            stiffener: None,
+        };
+        let d = SVector::<f64, 7>::from_fn(|i, _| (i as f64 * 0.7 - 1.1) * 1e-3);
+        let bits = |r: &LocalResponse| -> Vec<u64> {
+            let mut v: Vec<u64> = r
+                .force
+                .iter()
+                .chain(r.tangent.iter())
+                .map(|x| x.to_bits())
+                .collect();
+            v.extend(
+                r.gauss_curvature_per_m
+                    .iter()
+                    .flatten()
+                    .map(|x| x.to_bits()),
+            );
+            v.extend(r.gauss_moment_nm.iter().flatten().map(|x| x.to_bits()));
+            v
+        };
+        for want in [Want::Tangent, Want::Residual] {
+            let committed = Default::default();
+            let mut trial_fresh = Default::default();
+            let fresh = local_response_for(&props, &d, &committed, &mut trial_fresh, want);
+            let mut used = LocalResponse {
+                force: SVector::from_element(f64::NAN),
+                tangent: SMatrix::from_element(f64::NAN),
+                gauss_curvature_per_m: [[f64::NAN; 2]; GAUSS_POINTS],
+                gauss_moment_nm: [[f64::NAN; 2]; GAUSS_POINTS],
+            };
+            let mut trial = Default::default();
+            local_response_into(&props, &d, (&committed, &mut trial), want, &mut used);
+            assert_eq!(bits(&used), bits(&fresh), "{want:?}");
+        }
+    }
 
     #[test]
     fn linear_law_gives_classical_beam_stiffness() {
