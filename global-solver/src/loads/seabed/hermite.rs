@@ -23,7 +23,9 @@
 //!   F₁ = L∫H₀₀ q − e (L∫ sᵀq),  F₂ = L∫H₀₁ q + e (L∫ sᵀq),  s = H₁₀ t₁ + H₁₁ t₂,
 //!   M₁ = L² t₁ × ∫H₁₀ q,        M₂ = L² t₂ × ∫H₁₁ q.
 //!
-//! Partial contact: the roots of g on [0, 1] are found (sampling, then bisection) and each
+//! Partial contact: the roots of g on [0, 1] are found (sampling, then bisection; over a plane
+//! an element wholly clear or wholly penetrating is settled by one bound of the cubic g,
+//! [`super::gap_intervals::plane_gap_bound`], with the same answer) and each
 //! penetrating sub-interval is integrated with 4-point Gauss–Legendre. For a plane seabed g
 //! is a cubic in ξ, every integrand is a polynomial of degree ≤ 6 and the quadrature is
 //! exact; the integrand vanishes at the roots, so the motion of the contact boundary adds
