@@ -105,11 +105,15 @@ impl LineMatrix {
         }
     }
 
-    /// Set every entry to zero (keeping the storage): one fill of each block vector (a
-    /// single memset each, where zeroing block by block made one call per 6×6 block).
+    /// Set every entry to zero (keeping the storage).
     pub fn clear(&mut self) {
-        for blocks in [&mut self.diagonal, &mut self.lower, &mut self.upper] {
-            blocks.fill(Matrix6::zeros());
+        for m in self
+            .diagonal
+            .iter_mut()
+            .chain(&mut self.lower)
+            .chain(&mut self.upper)
+        {
+            m.fill(0.0);
         }
     }
 
