@@ -437,13 +437,7 @@ impl<'a> DynamicProblem<'a> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fem::element::{Matrix12, Vector12};
     use crate::solve::dynamics::scheme::Scheme;
-    use rand::{Rng, SeedableRng};
-
-    fn random_matrix12(rng: &mut impl Rng) -> Matrix12 {
-        Matrix12::from_fn(|_, _| rng.random_range(-1.0..1.0) * 10f64.powi(rng.random_range(-3..4)))
-    }
 
     /// On the cubic motion q = t³ (v = 3t², a = 6t, jerk 6, the jerk from a_{n−1} at
     /// t_n − 0.1 s exact since a is linear), the extrapolated predictor reproduces the
