@@ -251,7 +251,7 @@ pub fn widen(range: &mut Option<TouchdownRange>, s: Option<f64>) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fem::test_models::seabed_catenary;
+    use crate::fem::test_models::{lowered, seabed_catenary};
 
     /// The scan that passes over the elements certainly clear of the seabed finds the touchdown
     /// point of the full scan bit for bit, on flat, inclined and profile seabeds, with the line
@@ -268,16 +268,8 @@ mod tests {
         for shape in shapes {
             let (line, start) = seabed_catenary(60, shape);
             for k in 0..25 {
-                let mut config = start.clone();
                 let dz = -3.0 + 0.125 * k as f64;
-                let delta: Vec<f64> = (0..line.dof_count())
-                    .map(|i| match i % 6 {
-                        2 => dz,
-                        0 | 1 => 0.0,
-                        _ => 2e-3 * k as f64 * (0.37 * i as f64).sin(),
-                    })
-                    .collect();
-                config.apply(&delta, 1.0);
+                let config = lowered(&line, &start, dz, 2e-3 * k as f64);
                 let fast = touchdown_scan(&line, &config, true);
                 let full = touchdown_scan(&line, &config, false);
                 assert_eq!(

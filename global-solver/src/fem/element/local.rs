@@ -206,12 +206,9 @@ fn add_bending_at_gauss_point(
 mod tests {
     use super::*;
 
-    /// Issue 18: writing into a used response (NaN everywhere) gives the fresh response of
-    /// [`local_response_for`] bit for bit, for the tangent and the residual-only evaluation
-    /// (every field overwritten, the sums started from zero).
-    #[test]
-    fn response_written_in_place_is_the_fresh_response_bit_for_bit() {
-        let props = LocalProperties {
+    /// A 2 m element with linear bending, different stiffnesses about its two axes.
+    fn linear_props() -> LocalProperties {
+        LocalProperties {
             length_m: 2.0,
             ea_n: 1e6,
             gj_nm2: 5e3,
@@ -220,7 +217,15 @@ mod tests {
                 ei_z_nm2: 3e4,
             },
             stiffener: None,
-        };
+        }
+    }
+
+    /// Issue 18: writing into a used response (NaN everywhere) gives the fresh response of
+    /// [`local_response_for`] bit for bit, for the tangent and the residual-only evaluation
+    /// (every field overwritten, the sums started from zero).
+    #[test]
+    fn response_written_in_place_is_the_fresh_response_bit_for_bit() {
+        let props = linear_props();
         let d = SVector::<f64, 7>::from_fn(|i, _| (i as f64 * 0.7 - 1.1) * 1e-3);
         let bits = |r: &LocalResponse| -> Vec<u64> {
             let mut v: Vec<u64> = r
@@ -256,16 +261,7 @@ mod tests {
 
     #[test]
     fn linear_law_gives_classical_beam_stiffness() {
-        let props = LocalProperties {
-            length_m: 2.0,
-            ea_n: 1e6,
-            gj_nm2: 5e3,
-            law: SectionLaw::Linear {
-                ei_y_nm2: 1e4,
-                ei_z_nm2: 3e4,
-            },
-            stiffener: None,
-        };
+        let props = linear_props();
         let mut trial = Default::default();
         let r = local_response(&props, &SVector::zeros(), &Default::default(), &mut trial);
         let (l, eiy, eiz) = (2.0, 1e4, 3e4);

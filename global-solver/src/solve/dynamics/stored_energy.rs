@@ -284,7 +284,7 @@ mod tests {
     use super::*;
     use crate::fem::element::{CorotatedFrame, ElementNodes, GAUSS_XI};
     use crate::fem::state::LineState;
-    use crate::fem::test_models::{deformed_catenary, seabed_catenary};
+    use crate::fem::test_models::{deformed_catenary, lowered, seabed_catenary};
     use crate::solve::statics::{NewtonSystem, StaticProblem};
 
     /// Strain energy of the line at `config` with the element history `states` (the committed
@@ -358,16 +358,8 @@ mod tests {
         for shape in shapes {
             let (line, start) = seabed_catenary(60, shape);
             for k in 0..13 {
-                let mut config = start.clone();
                 let dz = -0.25 * k as f64;
-                let delta: Vec<f64> = (0..line.dof_count())
-                    .map(|i| match i % 6 {
-                        2 => dz,
-                        0 | 1 => 0.0,
-                        _ => 2e-3 * k as f64 * (0.37 * i as f64).sin(),
-                    })
-                    .collect();
-                config.apply(&delta, 1.0);
+                let config = lowered(&line, &start, dz, 2e-3 * k as f64);
                 let fast = seabed_normal_energy_with(&line, &config, None, true);
                 let full = seabed_normal_energy_with(&line, &config, None, false);
                 assert_eq!(fast.to_bits(), full.to_bits(), "lowered {dz} m");

@@ -165,17 +165,24 @@ impl LineMatrix {
         add_block::<B, B>(&mut self.block_mut(b, b).data.0, &column);
     }
 
-    /// `A[i₀ + r][j₀ + c] += value(r, c)` for the 3×3 block at DOFs `(i₀, j₀)`, both the
-    /// first DOF of a node's translations or rotations (`i₀ % 6`, `j₀ % 6` ∈ {0, 3}): one
-    /// block look-up instead of nine. Panics outside the blocks of the line.
+    /// The 6×6 block holding the 3×3 block at DOFs `(i₀, j₀)` and the block's first row and
+    /// column in it. Panics when the 3×3 block would cross two nodes or lies outside the line.
     #[inline]
-    pub fn add_block3(&mut self, i0: usize, j0: usize, value: impl Fn(usize, usize) -> f64) {
+    fn block3_mut(&mut self, i0: usize, j0: usize) -> (&mut Matrix6<f64>, usize, usize) {
         let (r0, c0) = (i0 % B, j0 % B);
         assert!(
             r0 <= 3 && c0 <= 3,
             "3×3 block ({i0}, {j0}) across two nodes"
         );
-        let m = self.block_mut(i0 / B, j0 / B);
+        (self.block_mut(i0 / B, j0 / B), r0, c0)
+    }
+
+    /// `A[i₀ + r][j₀ + c] += value(r, c)` for the 3×3 block at DOFs `(i₀, j₀)`, both the
+    /// first DOF of a node's translations or rotations (`i₀ % 6`, `j₀ % 6` ∈ {0, 3}): one
+    /// block look-up instead of nine. Panics outside the blocks of the line.
+    #[inline]
+    pub fn add_block3(&mut self, i0: usize, j0: usize, value: impl Fn(usize, usize) -> f64) {
+        let (m, r0, c0) = self.block3_mut(i0, j0);
         for c in 0..3 {
             for r in 0..3 {
                 m[(r0 + r, c0 + c)] += value(r, c);
@@ -194,12 +201,7 @@ impl LineMatrix {
         first: impl Fn(usize, usize) -> f64,
         second: impl Fn(usize, usize) -> f64,
     ) {
-        let (r0, c0) = (i0 % B, j0 % B);
-        assert!(
-            r0 <= 3 && c0 <= 3,
-            "3×3 block ({i0}, {j0}) across two nodes"
-        );
-        let m = self.block_mut(i0 / B, j0 / B);
+        let (m, r0, c0) = self.block3_mut(i0, j0);
         for c in 0..3 {
             for r in 0..3 {
                 let entry = &mut m[(r0 + r, c0 + c)];

@@ -8,6 +8,7 @@
 //! end B moved) on 2 m elements with Morison added mass (Ca 1), as in
 //! [`super::residual_only_tests`].
 
+use super::residual_only_tests::analysis;
 use super::DynamicProblem;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
@@ -16,20 +17,6 @@ use crate::fem::rotation::log_map;
 use crate::solve::dynamics::setup::{dynamic_problem, loop_settings};
 use crate::solve::statics::newton::solve;
 use nalgebra::Vector3;
-use std::path::PathBuf;
-
-fn analysis() -> crate::Analysis {
-    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../data/models/free-hang-120m-hysteretic.json");
-    let text = std::fs::read_to_string(&file).expect("shipped model");
-    let mut m: serde_json::Value = serde_json::from_str(&text).expect("json");
-    m["line_types"][0]["hydrodynamics"] =
-        serde_json::json!({"cd_normal": 1.2, "cd_axial": 0.008, "ca_normal": 1.0});
-    m["lines"][0]["sections"][0]["segment_length_m"] = serde_json::json!(2.0);
-    m["dynamics"]["duration_s"] = serde_json::json!(3.0);
-    let model = serde_json::from_value(m).expect("model");
-    crate::resolve(model, &file).expect("valid model")
-}
 
 fn bits(v: &[f64]) -> Vec<u64> {
     v.iter().map(|x| x.to_bits()).collect()

@@ -57,8 +57,8 @@ fn config_bits(c: &Configuration) -> Vec<u64> {
     p.chain(r).collect()
 }
 
-/// The test model (module documentation) as an analysis.
-fn analysis() -> crate::Analysis {
+/// The test model (module documentation) as an analysis (also [`super::mass_tests`]'s).
+pub(super) fn analysis() -> crate::Analysis {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../data/models/free-hang-120m-hysteretic.json");
     let text = std::fs::read_to_string(&file).expect("shipped model");
