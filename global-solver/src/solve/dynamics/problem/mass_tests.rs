@@ -8,7 +8,7 @@
 //! end B moved) on 2 m elements with Morison added mass (Ca 1), as in
 //! [`super::residual_only_tests`].
 
-use super::residual_only_tests::analysis;
+use super::residual_only_tests::{analysis, static_start};
 use super::DynamicProblem;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
@@ -106,10 +106,8 @@ fn assert_kinematics_match(p: &mut DynamicProblem, config: &Configuration, what:
 #[test]
 fn mass_product_and_kinematics_equal_the_per_dof_forms_bit_for_bit() {
     let analysis = analysis();
-    let statics = crate::solve::statics::run_statics(&analysis, |_| {});
-    assert!(statics.converged(), "statics: {:?}", statics.failure);
+    let (statics, config) = static_start(&analysis);
     let d = analysis.model.dynamics.as_ref().expect("dynamics");
-    let config = statics.stages.last().expect("stages").configuration.clone();
     let line = &statics.line;
     let mut p = dynamic_problem(&analysis, d, &statics, &config);
     assert!(p.consistent_mass && !p.moving_ends.is_empty());

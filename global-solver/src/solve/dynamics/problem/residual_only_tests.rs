@@ -71,13 +71,22 @@ pub(super) fn analysis() -> crate::Analysis {
     crate::resolve(model, &file).expect("valid model")
 }
 
+/// The statics of `analysis` (asserted converged) and its last stage's configuration, the
+/// start of the dynamics.
+pub(super) fn static_start(
+    analysis: &crate::Analysis,
+) -> (crate::solve::statics::StaticsOutcome, Configuration) {
+    let statics = crate::solve::statics::run_statics(analysis, |_| {});
+    assert!(statics.converged(), "statics: {:?}", statics.failure);
+    let config = statics.stages.last().expect("stages").configuration.clone();
+    (statics, config)
+}
+
 #[test]
 fn residual_only_evaluations_change_no_residual_iterate_or_iteration_count() {
     let analysis = analysis();
-    let statics = crate::solve::statics::run_statics(&analysis, |_| {});
-    assert!(statics.converged(), "statics: {:?}", statics.failure);
+    let (statics, config) = static_start(&analysis);
     let d = analysis.model.dynamics.as_ref().expect("dynamics");
-    let config = statics.stages.last().expect("stages").configuration.clone();
     let line = &statics.line;
     let mut lazy = dynamic_problem(&analysis, d, &statics, &config);
     let mut full = dynamic_problem(&analysis, d, &statics, &config);
