@@ -7,7 +7,8 @@
 
 use crate::fem::configuration::Configuration;
 use crate::fem::line_model::{LineModel, LineSeabed};
-use crate::loads::seabed::hermite::penetrating_intervals;
+use crate::loads::seabed::gap_intervals::{plane_gap_bound, GapBound};
+use crate::loads::seabed::hermite::{penetrating_intervals, ANY_BOW_PER_LENGTH};
 use crate::loads::seabed::{HermiteShape, SeabedSurface};
 use nalgebra::Vector3;
 use serde::Serialize;
@@ -65,21 +66,16 @@ impl<'a> ElementGap<'a> {
         self.seabed.surface.clearance(&self.shape.point(xi)).gap_m - self.offset_m - TOUCHING_GAP_M
     }
 
-    /// The element is certainly clear of a plane seabed by its bow: the gap of the chord is
-    /// linear between its ends, and the curve stays within the bow bound
-    /// `4/27·L·(|t₁ − e| + |t₂ − e|)` of the chord (|H₁₀|, |H₁₁| ≤ 4/27 and
-    /// x(ξ) − x₁ − ξ(x₂ − x₁) = L(H₁₀(t₁ − e) + H₁₁(t₂ − e)), see
-    /// [`crate::loads::seabed::hermite`]), so every gap sampled along it is positive and
+    /// The element is certainly clear of a plane seabed: the plane bound of its gap
+    /// ([`plane_gap_bound`]) says every gap sampled along it is positive, so
     /// [`Self::resting`] is empty.
     fn clear_by_bow(&self) -> bool {
-        let h = &self.shape;
-        let bow = 4.0 / 27.0 * h.length_m * ((h.t[0] - h.chord).norm() + (h.t[1] - h.chord).norm());
-        self.seabed.surface.is_plane() && self.end_gap(0).min(self.end_gap(1)) > bow + ROUND_OFF_M
-    }
-
-    /// The gap at node `a` (0, 1) of the element: [`Self::gap`] at the node itself.
-    fn end_gap(&self, a: usize) -> f64 {
-        self.seabed.surface.clearance(&self.shape.x[a]).gap_m - self.offset_m - TOUCHING_GAP_M
+        if !self.seabed.surface.is_plane() {
+            return false;
+        }
+        let ends = self.shape.x.map(|x| self.seabed.surface.clearance(&x));
+        let gaps = ends.map(|c| c.gap_m - self.offset_m - TOUCHING_GAP_M);
+        plane_gap_bound(&self.shape, &ends[0].normal, gaps) == GapBound::Clear
     }
 
     /// The resting (gap ≤ 0) sub-intervals of ξ ∈ [0, 1].
@@ -89,14 +85,6 @@ impl<'a> ElementGap<'a> {
         v
     }
 }
-
-/// Margin on the bounds of the gap for its round-off (the gaps of points some 10³ m from the
-/// origin are exact to ~10⁻¹² m), m.
-const ROUND_OFF_M: f64 = 1e-6;
-
-/// Bound of the distance between any Hermite curve on a chord of length L and the chord, per
-/// length: 4/27·(2 + 2) = 0.593 (unit tangents: |t_a − e| ≤ 2).
-const ANY_BOW_PER_LENGTH: f64 = 0.6;
 
 /// Element `e` of `line` at `config` is certainly clear of a plane seabed `seabed` whatever
 /// its nodal tangents: both ends clear by more than [`ANY_BOW_PER_LENGTH`]·L (the chord's gap
@@ -110,7 +98,7 @@ fn clear_by_chord(line: &LineModel, seabed: &LineSeabed, config: &Configuration,
     let (x1, x2) = (&config.positions[n1], &config.positions[n2]);
     let offset = seabed.load.offset_m(line.elements[e].contact_diameter_m) + TOUCHING_GAP_M;
     let gap = |x: &Vector3<f64>| seabed.surface.clearance(x).gap_m - offset;
-    gap(x1).min(gap(x2)) > ANY_BOW_PER_LENGTH * (x2 - x1).norm() + ROUND_OFF_M
+    gap(x1).min(gap(x2)) > ANY_BOW_PER_LENGTH * (x2 - x1).norm()
 }
 
 /// The point at ξ of element `e`.

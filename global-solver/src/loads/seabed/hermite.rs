@@ -291,6 +291,11 @@ pub fn element_hermite_contact<S: SeabedSurface + ?Sized>(
     out
 }
 
+/// A bound of the distance between any Hermite curve on a chord and the chord, per chord
+/// length: the bow bound [`HermiteShape`]'s 4/27·L·(|t₁ − e| + |t₂ − e|) is at most
+/// 4/27·(2 + 2) = 0.593 for unit tangents; 0.6 leaves 0.007·L for the round-off.
+pub(crate) const ANY_BOW_PER_LENGTH: f64 = 0.6;
+
 /// The nodal reactions k·D·max(δ_a, 0) of the element x₁–x₂ of chord length `length_m`,
 /// whose nodes have the clearances `ends`, when it is certainly clear of a plane seabed —
 /// both ends clear by more than 0.6·L, a bound of the distance between any Hermite curve on
@@ -308,7 +313,7 @@ pub(crate) fn certainly_clear<S: SeabedSurface + ?Sized>(
         return None;
     }
     let delta = [offset_m - ends[0].gap_m, offset_m - ends[1].gap_m];
-    (-delta[0].max(delta[1]) > 0.6 * length_m + TOUCHING_GAP_M)
+    (-delta[0].max(delta[1]) > ANY_BOW_PER_LENGTH * length_m + TOUCHING_GAP_M)
         .then(|| [c * delta[0].max(0.0), c * delta[1].max(0.0)])
 }
 

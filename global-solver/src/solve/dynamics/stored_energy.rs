@@ -23,6 +23,8 @@ use crate::fem::element::LocalProperties;
 use crate::fem::line_model::LineModel;
 use crate::fem::section_law::{SectionLaw, SectionState};
 use crate::fem::state::{ElementState, NodeState, GAUSS_POINTS};
+use crate::loads::seabed::gap_intervals::{plane_gap_bound, GapBound};
+use crate::loads::seabed::hermite::ANY_BOW_PER_LENGTH;
 use crate::loads::seabed::{
     ContactShape, HermiteShape, SeabedFriction, SeabedScratch, SeabedSurface,
 };
@@ -160,18 +162,9 @@ pub fn seabed_normal_energy_j(
     seabed_normal_energy_with(line, config, contact_length_m, true)
 }
 
-/// How far below a plane seabed both ends of the element `shape` must be for all of it to
-/// penetrate, m: its bow bound `4/27·L·(|t₁ − e| + |t₂ − e|)` (the distance between the curve
-/// and its chord, [`crate::loads::seabed::hermite`]; the chord's gap is linear) and a margin
-/// for the round-off of the gaps (10⁻⁶ m, against ~10⁻¹² m at 10³ m from the origin).
-fn penetration_bound_m(shape: &HermiteShape) -> f64 {
-    let tangents = (shape.t[0] - shape.chord).norm() + (shape.t[1] - shape.chord).norm();
-    4.0 / 27.0 * shape.length_m * tangents + 1e-6
-}
-
-/// [`seabed_normal_energy_j`]; `bounds`: an element whose ends are below a plane seabed by
-/// more than [`penetration_bound_m`] is taken as penetrating over its whole length without
-/// sampling its gap (the same interval, so the same energy bit for bit).
+/// [`seabed_normal_energy_j`]; `bounds`: an element that the plane bound of its gap
+/// ([`plane_gap_bound`]) finds wholly clear or wholly penetrating is settled without
+/// sampling its gap (the same intervals, so the same energy bit for bit).
 fn seabed_normal_energy_with(
     line: &LineModel,
     config: &Configuration,
@@ -199,18 +192,30 @@ fn seabed_normal_energy_with(
         let offset = sb.load.offset_m(e.contact_diameter_m);
         let c = sb.load.normal_stiffness_n_per_m3 * e.contact_diameter_m;
         let gap = |xi: f64| sb.surface.clearance(&shape.point(xi)).gap_m - offset;
-        let ends = [gap(0.0), gap(1.0)];
+        let ends = [0.0, 1.0].map(|xi| sb.surface.clearance(&shape.point(xi)));
+        let node_gap = ends.map(|c| c.gap_m - offset);
         // Over a plane the chord's gap is linear and the Hermite curve stays within
-        // L·(|H₁₀| + |H₁₁|)·|t_a − e| ≤ 0.6·L of it: such an element is clear.
-        if sb.surface.is_plane() && ends[0].min(ends[1]) > 0.6 * shape.length_m {
+        // ANY_BOW_PER_LENGTH·L of it: such an element is clear.
+        if sb.surface.is_plane()
+            && node_gap[0].min(node_gap[1]) > ANY_BOW_PER_LENGTH * shape.length_m
+        {
             continue;
         }
-        if bounds && sb.surface.is_plane() && ends[0].max(ends[1]) < -penetration_bound_m(&shape) {
-            // Wholly penetrating: the one interval the sampling finds (no sign change).
-            intervals.clear();
-            intervals.push((0.0, 1.0));
+        let bound = if bounds && sb.surface.is_plane() {
+            plane_gap_bound(&shape, &ends[0].normal, node_gap)
         } else {
-            crate::loads::seabed::hermite::penetrating_intervals(&gap, &mut intervals);
+            GapBound::Unknown
+        };
+        match bound {
+            GapBound::Clear => continue,
+            // Wholly penetrating: the one interval the sampling finds (no sign change).
+            GapBound::Penetrating => {
+                intervals.clear();
+                intervals.push((0.0, 1.0));
+            }
+            GapBound::Unknown => {
+                crate::loads::seabed::hermite::penetrating_intervals(&gap, &mut intervals)
+            }
         }
         for &(a, b) in &intervals {
             let half = 0.5 * (b - a);
