@@ -107,7 +107,7 @@ fn free_energy(law: &SectionLaw, s: &SectionState, k: [f64; 2], tension_n: f64) 
     let elastic = h.iwan.initial_stiffness_nm2(tension_n) - kj.iter().sum::<f64>();
     let mut psi = 0.5 * elastic * (k[0] * k[0] + k[1] * k[1]);
     let zero = vec![[0.0; 2]; kj.len()];
-    let plastic = s.iwan().map_or(&zero, |i| &i.plastic_curvature_per_m);
+    let plastic = s.iwan().map_or(&zero[..], |i| i.plastic_curvature_per_m());
     for (k_j, p) in kj.iter().zip(plastic) {
         let e = [k[0] - p[0], k[1] - p[1]];
         psi += 0.5 * k_j * (e[0] * e[0] + e[1] * e[1]);

@@ -486,7 +486,7 @@ fn respond_reuses_the_trial_allocation() {
     let mut committed = SectionState::default();
     let mut trial = SectionState::default();
     law.respond(&committed, [1e-3, 0.0], 0.0, &mut trial);
-    let ptr = |s: &SectionState| s.iwan().unwrap().plastic_curvature_per_m.as_ptr();
+    let ptr = |s: &SectionState| s.iwan().unwrap().plastic_curvature_per_m().as_ptr();
     let p_trial = ptr(&trial);
     committed = trial.clone();
     let p_committed = ptr(&committed);

@@ -63,7 +63,7 @@ fn element_tangent_matches_finite_difference_with_a_hysteretic_tension_family() 
         element_response(&n, &p, &committed, &mut t);
         let slipped = t
             .iter()
-            .flat_map(|s| s.iwan().unwrap().plastic_curvature_per_m.iter())
+            .flat_map(|s| s.iwan().unwrap().plastic_curvature_per_m().iter())
             .filter(|k| k[0] != 0.0 || k[1] != 0.0)
             .count();
         assert!(slipped > 0, "the state must be partly slipped");

@@ -21,29 +21,85 @@
 //! is what lets [`super::TensionFamilyLaw`] vary them with tension.
 
 use super::response::BendingResponse;
+use super::stuck_tail::StuckTail;
 use crate::bending_table::Backbone;
 
 /// The state of a hysteretic bending law at one integration point: the plastic (slip)
-/// curvature vector of each slider element, 1/m. Create it with the law's `initial_state`.
-#[derive(Debug, Clone, PartialEq, Default)]
+/// curvature vector of each slider element, 1/m. Create it with the law's `initial_state`
+/// (or [`IwanState::from_plastic_curvatures`]).
+///
+/// A tension family's evaluation may also leave in it the sums of its certainly-stuck
+/// sliders (`stuck_tail`), valid for exactly these plastic curvatures: the fields are
+/// private so that nothing changes one without the other.
+#[derive(Debug, Default)]
 pub struct IwanState {
     /// Plastic curvature vector κp_j of each slider element, 1/m, in the law's element order.
-    pub plastic_curvature_per_m: Vec<[f64; 2]>,
+    plastic_curvature_per_m: Vec<[f64; 2]>,
+    /// The certainly-stuck sliders of this state, summed (None: not known).
+    tail: Option<StuckTail>,
+}
+
+/// `clone_from` reuses the vectors (a state is copied at every commit and revert).
+impl Clone for IwanState {
+    fn clone(&self) -> Self {
+        IwanState {
+            plastic_curvature_per_m: self.plastic_curvature_per_m.clone(),
+            tail: self.tail.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.plastic_curvature_per_m
+            .clone_from(&source.plastic_curvature_per_m);
+        self.tail.clone_from(&source.tail);
+    }
+}
+
+/// Two states are equal when their plastic curvatures are (the stuck tail is a cache).
+impl PartialEq for IwanState {
+    fn eq(&self, other: &Self) -> bool {
+        self.plastic_curvature_per_m == other.plastic_curvature_per_m
+    }
 }
 
 impl IwanState {
     /// A virgin state (every element unslipped) with `elements` elements.
     pub fn virgin(elements: usize) -> Self {
+        Self::from_plastic_curvatures(vec![[0.0, 0.0]; elements])
+    }
+
+    /// The state with plastic curvature vectors `plastic_curvature_per_m` (1/m, one per
+    /// slider element in the law's element order).
+    pub fn from_plastic_curvatures(plastic_curvature_per_m: Vec<[f64; 2]>) -> Self {
         IwanState {
-            plastic_curvature_per_m: vec![[0.0, 0.0]; elements],
+            plastic_curvature_per_m,
+            tail: None,
         }
     }
 
-    /// Give `self` `elements` elements (allocates only if the size differs).
-    pub(crate) fn match_len(&mut self, elements: usize) {
+    /// Plastic curvature vector κp_j of each slider element, 1/m, in the law's element order.
+    pub fn plastic_curvature_per_m(&self) -> &[[f64; 2]] {
+        &self.plastic_curvature_per_m
+    }
+
+    /// Give `self` `elements` elements (allocates only if the size differs) and forget its
+    /// stuck tail: the caller is about to overwrite the plastic curvatures.
+    pub(crate) fn prepare_trial(&mut self, elements: usize) -> &mut [[f64; 2]] {
+        self.tail = None;
         if self.plastic_curvature_per_m.len() != elements {
             self.plastic_curvature_per_m.resize(elements, [0.0, 0.0]);
         }
+        &mut self.plastic_curvature_per_m
+    }
+
+    /// The stuck tail, if this state has one.
+    pub(crate) fn stuck_tail(&self) -> Option<&StuckTail> {
+        self.tail.as_ref()
+    }
+
+    /// The plastic curvatures to overwrite and the tail slot to fill, together.
+    pub(crate) fn parts_mut(&mut self) -> (&mut [[f64; 2]], &mut Option<StuckTail>) {
+        (&mut self.plastic_curvature_per_m, &mut self.tail)
     }
 }
 
@@ -57,6 +113,9 @@ pub(crate) struct ElementReturn {
     pub tangent: [[f64; 2]; 2],
     /// Whether the element sticks (|e_trial| ≤ κ_j: `plastic` is `old`, `tangent` is I).
     pub stuck: bool,
+    /// κ_j − |e_j|: how far the element's new elastic curvature is from its slip circle
+    /// (0 when it slips), 1/m.
+    pub margin: f64,
 }
 
 /// Radial return of one element with slip curvature `slip` (> 0) from plastic curvature
@@ -72,6 +131,7 @@ pub(crate) fn element_return(kappa: [f64; 2], old: [f64; 2], slip: f64) -> Eleme
             elastic: e,
             tangent: [[1.0, 0.0], [0.0, 1.0]],
             stuck: true,
+            margin: slip - r,
         };
     }
     let n = [e[0] / r, e[1] / r];
@@ -84,6 +144,7 @@ pub(crate) fn element_return(kappa: [f64; 2], old: [f64; 2], slip: f64) -> Eleme
             [-s * n[1] * n[0], s * (1.0 - n[1] * n[1])],
         ],
         stuck: false,
+        margin: 0.0,
     }
 }
 
@@ -224,7 +285,7 @@ pub(crate) fn respond_with(
         n,
         "hysteresis state has the wrong number of elements for this law"
     );
-    trial.match_len(n);
+    let trial_plastic = trial.prepare_trial(n);
     let mut m = [
         elastic_stiffness * curvature[0],
         elastic_stiffness * curvature[1],
@@ -233,7 +294,7 @@ pub(crate) fn respond_with(
     let pairs = committed
         .plastic_curvature_per_m
         .iter()
-        .zip(trial.plastic_curvature_per_m.iter_mut());
+        .zip(trial_plastic.iter_mut());
     for ((&slip_j, (&old, new)), kj) in slip.iter().zip(pairs).zip(stiffness) {
         let r = element_return(curvature, old, slip_j);
         *new = r.plastic;

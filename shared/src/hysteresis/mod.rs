@@ -30,6 +30,7 @@ pub mod backbone_family;
 pub mod iwan;
 pub mod masing;
 pub mod response;
+mod stuck_tail;
 pub mod tension_family;
 
 #[cfg(test)]
@@ -49,5 +50,5 @@ pub use masing::{
 pub use response::{backbone_elastic_response, BendingResponse};
 pub use tension_family::{
     blended_weight, EnergyTensionDerivatives, TensionBracket, TensionFamilyError, TensionFamilyLaw,
-    TensionTermsResponse, TENSION_BLEND_FRACTION,
+    TensionTermsResponse, TAIL_MARGIN_FRACTION, TENSION_BLEND_FRACTION,
 };

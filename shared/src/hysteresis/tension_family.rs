@@ -54,7 +54,7 @@ mod fused;
 pub use fused::TensionTermsResponse;
 
 use super::backbone_family::BackboneFamily;
-use super::iwan::{dissipation_with, respond_with, slope_drops, IwanState};
+use super::iwan::{respond_with, slip_length, slope_drops, IwanState};
 use super::response::BendingResponse;
 use crate::bending_table::{union_curvature_grid, Backbone, BendingTable};
 
@@ -97,7 +97,16 @@ pub struct TensionFamilyLaw {
     element_stiffness_nm2: Vec<f64>,
     /// Elastic-spring stiffness of each case, N·m².
     elastic_stiffness_nm2: Vec<f64>,
+    /// The least margin wanted of a stuck tail ([`TAIL_MARGIN_FRACTION`] of the smallest slip
+    /// curvature), 1/m.
+    wanted_tail_margin_per_m: f64,
 }
+
+/// The least margin of a stuck tail (`stuck_tail` module), as a fraction of the smallest slip
+/// curvature: the sliders closer than that to their slip circle are returned one by one at
+/// every evaluation; those farther are summed, and stay so until the curvature has moved by
+/// the margin. Measured on the touchdown and free-hang risers (BENCHMARKS.md, session 9).
+pub const TAIL_MARGIN_FRACTION: f64 = 0.25;
 
 /// Where an effective tension falls among the tabulated ones: the lower and upper case and
 /// the weight `w` of the upper one (`lo == hi`, `w = 0` outside the range or with one case).
@@ -267,11 +276,17 @@ impl TensionFamilyLaw {
             .flat_map(|c| keep.iter().map(move |&j| (c, j)))
             .map(|(c, j)| stiff[c * n + j])
             .collect();
+        let slip_curvature_per_m: Vec<f64> = keep.iter().map(|&j| slip[j]).collect();
+        let smallest_slip = slip_curvature_per_m
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min);
         TensionFamilyLaw {
             tensions_n: cases.iter().map(|c| c.0).collect(),
-            slip_curvature_per_m: keep.iter().map(|&j| slip[j]).collect(),
+            slip_curvature_per_m,
             element_stiffness_nm2,
             elastic_stiffness_nm2: elastic,
+            wanted_tail_margin_per_m: TAIL_MARGIN_FRACTION * smallest_slip,
         }
     }
 
@@ -295,6 +310,11 @@ impl TensionFamilyLaw {
     /// Number of slider elements (shared by every tension).
     pub fn element_count(&self) -> usize {
         self.slip_curvature_per_m.len()
+    }
+
+    /// The least margin wanted of a stuck tail, 1/m ([`TAIL_MARGIN_FRACTION`]).
+    pub(crate) fn wanted_tail_margin_per_m(&self) -> f64 {
+        self.wanted_tail_margin_per_m
     }
 
     /// Slip curvature κ_j of each element, 1/m (independent of tension).
@@ -402,7 +422,7 @@ impl TensionFamilyLaw {
         let n = self.element_count();
         let ds = (self.elastic_stiffness_nm2[b.hi] - self.elastic_stiffness_nm2[b.lo]) * dw;
         let mut d = [ds * curvature[0], ds * curvature[1]];
-        let plastic = &trial.plastic_curvature_per_m[..n];
+        let plastic = &trial.plastic_curvature_per_m()[..n];
         for (dk, p) in self.stiffness_differences(b).zip(plastic) {
             let dk = dk * dw;
             d[0] += dk * (curvature[0] - p[0]);
@@ -438,12 +458,12 @@ impl TensionFamilyLaw {
         let k2 = curvature[0] * curvature[0] + curvature[1] * curvature[1];
         let mut delta_psi = 0.5 * ds * k2;
         let mut grad = [ds * curvature[0], ds * curvature[1]];
-        let plastic = &trial.plastic_curvature_per_m[..n];
+        let plastic = &trial.plastic_curvature_per_m()[..n];
         let (lo, hi) = self.stiffness_rows(b);
         // A slider slips in this trial if its plastic curvature moved (`c != p` of the arrays,
         // without the short circuit: same value); those past the end of a shorter committed
         // state count as stuck.
-        let before = &committed.plastic_curvature_per_m;
+        let before = committed.plastic_curvature_per_m();
         let m = before.len().min(n);
         let rows = lo[..m].iter().zip(&hi[..m]).zip(&plastic[..m]);
         for (((&l, &h), p), c) in rows.zip(&before[..m]) {
@@ -461,16 +481,64 @@ impl TensionFamilyLaw {
         }
     }
 
+    /// The stored bending energy per unit length of `state` at curvature `curvature` and
+    /// effective tension `tension_n`, `Ψ_b = ½·S(T)·|κ|² + ½·Σ_j k_j(T)·|κ − κp_j|²`, J/m
+    /// (module documentation). The sliders of the state's stuck tail enter through its sums,
+    /// `½·(K·|κ|² − 2·κ·P + Q)` (an identity at any curvature, `stuck_tail` module), the
+    /// others one by one.
+    pub fn stored_energy_per_m(
+        &self,
+        state: &IwanState,
+        curvature: [f64; 2],
+        tension_n: f64,
+    ) -> f64 {
+        let b = self.bracket(tension_n);
+        let k2 = curvature[0] * curvature[0] + curvature[1] * curvature[1];
+        let plastic = state.plastic_curvature_per_m();
+        let n = self.element_count().min(plastic.len());
+        let tail = state
+            .stuck_tail()
+            .filter(|t| t.start <= n && t.cases.len() == self.tensions_n.len());
+        let end = tail.map_or(n, |t| t.start);
+        let (lo, hi) = self.stiffness_rows(b);
+        let mut sliders = 0.0;
+        for ((&l, &h), p) in lo[..end].iter().zip(&hi[..end]).zip(&plastic[..end]) {
+            let e = [curvature[0] - p[0], curvature[1] - p[1]];
+            sliders += b.mix(l, h) * (e[0] * e[0] + e[1] * e[1]);
+        }
+        if let Some(t) = tail {
+            let (lo, hi) = (&t.cases[b.lo], &t.cases[b.hi]);
+            let k = b.mix(lo.stiffness_nm2, hi.stiffness_nm2);
+            let p = [
+                b.mix(lo.moment_offset_nm[0], hi.moment_offset_nm[0]),
+                b.mix(lo.moment_offset_nm[1], hi.moment_offset_nm[1]),
+            ];
+            let q = b.mix(lo.energy_offset, hi.energy_offset);
+            sliders += k * k2 - 2.0 * (curvature[0] * p[0] + curvature[1] * p[1]) + q;
+        }
+        0.5 * (self.elastic_stiffness(b) * k2 + sliders)
+    }
+
     /// Energy dissipated per unit length between `committed` and `trial` at effective tension
     /// `tension_n`: Σ_j k_j(T)·κ_j·|Δκp_j|, J/m.
+    ///
+    /// The sliders whose plastic curvature did not move (most of them) are passed over: their
+    /// term is +0, which changes no partial sum of these non-negative terms, so the total is
+    /// the full sum's bit for bit.
     pub fn dissipation(&self, committed: &IwanState, trial: &IwanState, tension_n: f64) -> f64 {
         let b = self.bracket(tension_n);
-        dissipation_with(
-            &self.slip_curvature_per_m,
-            self.element_stiffnesses(b),
-            committed,
-            trial,
-        )
+        let n = self.element_count();
+        let before = &committed.plastic_curvature_per_m()[..n];
+        let after = &trial.plastic_curvature_per_m()[..n];
+        let (lo, hi) = self.stiffness_rows(b);
+        let mut total = 0.0;
+        for (j, (a, c)) in before.iter().zip(after).enumerate() {
+            if a != c {
+                let k = b.mix(lo[j], hi[j]);
+                total += k * self.slip_curvature_per_m[j] * slip_length(c[0] - a[0], c[1] - a[1]);
+            }
+        }
+        total
     }
 
     /// The monotonic backbone at effective tension `tension_n`, sampled at 0, every slip

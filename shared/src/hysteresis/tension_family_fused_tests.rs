@@ -64,7 +64,7 @@ fn bits2(x: [f64; 2]) -> [u64; 2] {
 }
 
 fn state_bits(s: &IwanState) -> Vec<[u64; 2]> {
-    s.plastic_curvature_per_m
+    s.plastic_curvature_per_m()
         .iter()
         .map(|&p| bits2(p))
         .collect()
@@ -105,9 +105,9 @@ fn compare(law: &TensionFamilyLaw, committed: &IwanState, kappa: [f64; 2], t: f6
         }
     }
     let slipping = committed
-        .plastic_curvature_per_m
+        .plastic_curvature_per_m()
         .iter()
-        .zip(&trial.plastic_curvature_per_m)
+        .zip(trial.plastic_curvature_per_m())
         .filter(|(c, p)| c != p)
         .count();
     [slipping, law.element_count() - slipping]
@@ -141,10 +141,11 @@ fn fused_call_equals_the_three_separate_calls_bit_for_bit() {
         }
         // Arbitrary (not necessarily admissible) states.
         for _ in 0..200 {
-            let mut s = law.initial_state();
-            for p in &mut s.plastic_curvature_per_m {
-                *p = [rng.sym(kmax), rng.sym(kmax)];
-            }
+            let s = IwanState::from_plastic_curvatures(
+                (0..law.element_count())
+                    .map(|_| [rng.sym(kmax), rng.sym(kmax)])
+                    .collect(),
+            );
             let t = ts[(rng.uniform() * ts.len() as f64) as usize];
             compare(&law, &s, [rng.sym(kmax), rng.sym(kmax)], t);
         }
@@ -153,4 +154,177 @@ fn fused_call_equals_the_three_separate_calls_bit_for_bit() {
         counts[0] > 100 && counts[1] > 100,
         "slipping/stuck {counts:?}"
     );
+}
+
+/// The fused call from a committed state with a stuck tail against the same call from the
+/// same plastic curvatures without one (every slider returned): the same trial state bit for
+/// bit, the moment, tangent and tension terms to rounding. Returns whether the tail was used.
+fn compare_tail(law: &TensionFamilyLaw, committed: &IwanState, kappa: [f64; 2], t: f64) -> bool {
+    let bare = IwanState::from_plastic_curvatures(committed.plastic_curvature_per_m().to_vec());
+    let used = !t.is_nan() && committed.stuck_tail().is_some_and(|s| s.covers(kappa));
+    // Rounding scale: the stick stiffness times the largest curvature involved.
+    let stick = law
+        .initial_stiffness_nm2(t)
+        .max(law.initial_stiffness_nm2(0.0));
+    let kmax = 2.0 * law.slip_curvatures_per_m().last().unwrap();
+    let scale = stick * kmax.max(kappa[0].abs()).max(kappa[1].abs());
+    let close = |a: f64, b: f64, s: f64, what: &str| {
+        assert!(
+            (a - b).abs() <= 1e-12 * s || (a.is_nan() && b.is_nan()),
+            "{what}: {a} vs {b} (scale {s}) at T={t} κ={kappa:?}"
+        );
+    };
+    for with_tangent in [true, false] {
+        let mut a = law.initial_state();
+        let mut b = law.initial_state();
+        let fa = law.respond_with_tension_terms(committed, kappa, t, &mut a, with_tangent);
+        let fb = law.respond_with_tension_terms(&bare, kappa, t, &mut b, with_tangent);
+        assert_eq!(state_bits(&a), state_bits(&b), "T={t} κ={kappa:?}");
+        for i in 0..2 {
+            close(
+                fa.bending.moment_nm[i],
+                fb.bending.moment_nm[i],
+                scale,
+                "moment",
+            );
+            for j in 0..2 {
+                let (x, y) = (fa.bending.tangent_nm2[i][j], fb.bending.tangent_nm2[i][j]);
+                close(x, y, stick, "tangent");
+            }
+            // Per newton of tension: the stiffness differences times the curvature, per N.
+            let per_n = scale / 1.0e4;
+            close(fa.moment_tension[i], fb.moment_tension[i], per_n, "∂M/∂T");
+            let (x, y) = (fa.energy.d2psi_dt_dkappa[i], fb.energy.d2psi_dt_dkappa[i]);
+            close(x, y, per_n, "∂²Ψ/∂T∂κ");
+        }
+        let e_scale = scale * kmax / 1.0e4;
+        close(fa.energy.dpsi_dt, fb.energy.dpsi_dt, e_scale, "∂Ψ/∂T");
+        close(
+            fa.energy.d2psi_dt2,
+            fb.energy.d2psi_dt2,
+            e_scale / 1.0e4,
+            "∂²Ψ/∂T²",
+        );
+    }
+    used
+}
+
+#[test]
+fn a_stuck_tail_gives_the_slider_by_slider_response_to_rounding() {
+    let mut rng = Rng(0x2545_f491_4f6c_dd1d);
+    let (mut used, mut calls) = (0usize, 0usize);
+    for law in laws() {
+        let slip = law.slip_curvatures_per_m();
+        let kmax = 2.0 * slip.last().unwrap();
+        let ts = tensions(&law, &mut rng);
+        // A random walk committed through the fused call (so the states carry tails), with
+        // steps from a small fraction of the smallest slip curvature to beyond the largest.
+        let mut state = law.initial_state();
+        let mut scratch = law.initial_state();
+        let mut kappa = [0.0, 0.0];
+        for step in 0..600 {
+            let t = ts[step % ts.len()];
+            let size = kmax * [1e-3, 1e-2, 0.1, 1.0][step % 4];
+            let next = [kappa[0] + rng.sym(size), kappa[1] + rng.sym(size)];
+            for probe in [next, kappa, [next[0], kappa[1]]] {
+                used += usize::from(compare_tail(&law, &state, probe, t));
+                calls += 1;
+            }
+            if t.is_finite() {
+                law.respond_with_tension_terms(&state, next, t, &mut scratch, step % 3 == 0);
+                std::mem::swap(&mut state, &mut scratch);
+                kappa = next;
+            }
+        }
+    }
+    // The tail must really be exercised, and not always.
+    assert!(
+        used > calls / 10 && used < calls,
+        "tail used in {used} of {calls}"
+    );
+}
+
+#[test]
+fn a_stuck_tail_only_covers_curvatures_at_which_its_sliders_stick() {
+    let mut rng = Rng(0x1234_5678_9abc_def1);
+    for law in laws() {
+        let slip = law.slip_curvatures_per_m().to_vec();
+        let kmax = 2.0 * slip.last().unwrap();
+        let mut state = law.initial_state();
+        let mut scratch = law.initial_state();
+        for step in 0..400 {
+            let kappa = [rng.sym(kmax), rng.sym(kmax)];
+            law.respond_with_tension_terms(&state, kappa, 1.0e5, &mut scratch, step % 2 == 0);
+            std::mem::swap(&mut state, &mut scratch);
+            let Some(tail) = state.stuck_tail() else {
+                continue;
+            };
+            // Curvatures on the edge of the covered disc and just past it.
+            let a = rng.uniform() * std::f64::consts::TAU;
+            let r = tail.margin_per_m;
+            let edge = [
+                tail.reference_curvature_per_m[0] + 0.999_999 * r * a.cos(),
+                tail.reference_curvature_per_m[1] + 0.999_999 * r * a.sin(),
+            ];
+            assert!(tail.covers(edge) || r == 0.0);
+            let p = state.plastic_curvature_per_m();
+            for j in tail.start..slip.len() {
+                let e = [edge[0] - p[j][0], edge[1] - p[j][1]];
+                assert!(
+                    (e[0] * e[0] + e[1] * e[1]).sqrt() <= slip[j],
+                    "slider {j} of the tail slips at {edge:?}"
+                );
+            }
+            let beyond = [
+                tail.reference_curvature_per_m[0] + 1.01 * r * a.cos(),
+                tail.reference_curvature_per_m[1] + 1.01 * r * a.sin(),
+            ];
+            assert!(!tail.covers(beyond));
+        }
+    }
+}
+
+#[test]
+fn the_stored_energy_through_a_stuck_tail_is_the_slider_sum() {
+    let mut rng = Rng(0x0bad_cafe_f00d_d00d);
+    let mut with_tail = 0;
+    for law in laws() {
+        let kmax = 2.0 * law.slip_curvatures_per_m().last().unwrap();
+        let ts = tensions(&law, &mut rng);
+        let mut state = law.initial_state();
+        let mut scratch = law.initial_state();
+        let mut kappa = [0.0, 0.0];
+        for step in 0..400 {
+            let t = ts[step % ts.len()];
+            if !t.is_finite() {
+                continue;
+            }
+            let size = kmax * [1e-2, 0.1, 1.0][step % 3];
+            kappa = [kappa[0] + rng.sym(size), kappa[1] + rng.sym(size)];
+            law.respond_with_tension_terms(&state, kappa, t, &mut scratch, true);
+            std::mem::swap(&mut state, &mut scratch);
+            with_tail += usize::from(state.stuck_tail().is_some());
+            // Ψ_b = ½·S·|κ|² + ½·Σ k_j·|κ − κp_j|², slider by slider, at the state's curvature
+            // and at another one.
+            for k in [kappa, [rng.sym(kmax), rng.sym(kmax)]] {
+                let kj = law.element_stiffnesses_nm2(t);
+                let s = law.initial_stiffness_nm2(t) - kj.iter().sum::<f64>();
+                let direct: f64 = 0.5 * s * (k[0] * k[0] + k[1] * k[1])
+                    + kj.iter()
+                        .zip(state.plastic_curvature_per_m())
+                        .map(|(k_j, p)| {
+                            let e = [k[0] - p[0], k[1] - p[1]];
+                            0.5 * k_j * (e[0] * e[0] + e[1] * e[1])
+                        })
+                        .sum::<f64>();
+                let psi = law.stored_energy_per_m(&state, k, t);
+                let scale = law.initial_stiffness_nm2(t) * kmax * kmax;
+                assert!(
+                    (psi - direct).abs() <= 1e-12 * scale,
+                    "Ψ {psi} vs {direct} at T={t} κ={k:?}"
+                );
+            }
+        }
+    }
+    assert!(with_tail > 100, "states with a tail: {with_tail}");
 }

@@ -91,7 +91,7 @@ pub fn tangent_fd_error(
 /// every element is from the stick/slip switch (finite differences must not straddle it).
 pub fn switch_margin(slip: &[f64], state: &IwanState, kappa: [f64; 2]) -> f64 {
     slip.iter()
-        .zip(&state.plastic_curvature_per_m)
+        .zip(state.plastic_curvature_per_m())
         .map(|(&s, p)| ((kappa[0] - p[0]).hypot(kappa[1] - p[1]) - s).abs() / s)
         .fold(f64::INFINITY, f64::min)
 }
@@ -99,7 +99,7 @@ pub fn switch_margin(slip: &[f64], state: &IwanState, kappa: [f64; 2]) -> f64 {
 /// Largest |κ − κp_j| / κ_j over the elements: ≤ 1 when the state is admissible.
 pub fn max_slip_ratio(slip: &[f64], state: &IwanState, kappa: [f64; 2]) -> f64 {
     slip.iter()
-        .zip(&state.plastic_curvature_per_m)
+        .zip(state.plastic_curvature_per_m())
         .map(|(&s, p)| (kappa[0] - p[0]).hypot(kappa[1] - p[1]) / s)
         .fold(0.0, f64::max)
 }

@@ -74,9 +74,7 @@ impl Clone for SectionState {
     /// Copies into the existing slider vector when both are hysteretic (no allocation).
     fn clone_from(&mut self, source: &Self) {
         match (self, source) {
-            (SectionState::Hysteretic(a), SectionState::Hysteretic(b)) => a
-                .plastic_curvature_per_m
-                .clone_from(&b.plastic_curvature_per_m),
+            (SectionState::Hysteretic(a), SectionState::Hysteretic(b)) => a.clone_from(b),
             (s, src) => *s = src.clone(),
         }
     }
@@ -129,6 +127,18 @@ impl HystereticLaw {
             backbones,
             virgin,
         })
+    }
+
+    /// The stored bending energy per unit length Ψ_b of `state` at curvature `kappa_per_m`
+    /// and effective tension `tension_n`, J/m ([`TensionFamilyLaw::stored_energy_per_m`]).
+    pub fn stored_energy_per_m(
+        &self,
+        state: &SectionState,
+        kappa_per_m: [f64; 2],
+        tension_n: f64,
+    ) -> f64 {
+        self.iwan
+            .stored_energy_per_m(self.committed(state), kappa_per_m, tension_n)
     }
 
     /// The committed slider state, the virgin one for a point with no history yet.

@@ -105,21 +105,7 @@ pub fn bending_energy_per_m(
                 backbones[b.hi].energy_j_per_m(k),
             )
         }
-        SectionLaw::Hysteretic(h) => {
-            let kj = h.iwan.element_stiffnesses_nm2(tension_n);
-            let s = h.iwan.initial_stiffness_nm2(tension_n) - kj.iter().sum::<f64>();
-            let slips = state.iwan().map(|s| s.plastic_curvature_per_m.as_slice());
-            let sliders: f64 = kj
-                .iter()
-                .enumerate()
-                .map(|(j, k)| {
-                    let p = slips.and_then(|s| s.get(j)).copied().unwrap_or([0.0; 2]);
-                    let e = [kappa[0] - p[0], kappa[1] - p[1]];
-                    0.5 * k * (e[0] * e[0] + e[1] * e[1])
-                })
-                .sum();
-            0.5 * s * k2 + sliders
-        }
+        SectionLaw::Hysteretic(h) => h.stored_energy_per_m(state, kappa, tension_n),
     }
 }
 

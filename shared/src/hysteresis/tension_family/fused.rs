@@ -9,10 +9,17 @@
 //! accumulator (the moment, the tangent, ΔΨ, its curvature gradient, ∂M/∂T) receives the
 //! same terms, computed by the same operations, in the same element order as in the separate
 //! calls, so the results are the same bit for bit (`tension_family_fused_tests` checks it).
+//!
+//! The one exception is a committed state with a stuck tail that covers the curvature
+//! (`stuck_tail` module): its certainly-stuck sliders are added from their sums, which agree
+//! with the slider-by-slider terms to rounding, not bit for bit (the trial state is the
+//! same). A state made by [`IwanState::from_plastic_curvatures`] or by the separate calls has
+//! no tail.
 
 use super::{EnergyTensionDerivatives, TensionBracket, TensionFamilyLaw};
 use crate::hysteresis::iwan::{add_scaled, element_return, IwanState};
 use crate::hysteresis::response::BendingResponse;
+use crate::hysteresis::stuck_tail::{self, StuckTail, TailSplit};
 
 /// The bending response of a tension family with its tension terms
 /// ([`TensionFamilyLaw::respond_with_tension_terms`]).
@@ -80,7 +87,8 @@ impl TensionSums {
 impl TensionFamilyLaw {
     /// [`Self::respond`], [`Self::energy_tension_derivative`] and, when `with_tangent`,
     /// [`Self::moment_tension_derivative`] in one pass over the sliders, the same bit for bit
-    /// (module documentation). Without `with_tangent` the tangent ∂M/∂κ and ∂M/∂T are not
+    /// but for a covering stuck tail of `committed` (module documentation); the trial state
+    /// gets a stuck tail. Without `with_tangent` the tangent ∂M/∂κ and ∂M/∂T are not
     /// computed (left zero): a residual-only evaluation needs the moment, the trial state and
     /// ∂Ψ_b/∂T alone.
     pub fn respond_with_tension_terms(
@@ -126,6 +134,11 @@ impl TensionFamilyLaw {
     /// The slider pass: the radial return of each slider (trial state, moment and, when
     /// `TANGENT`, the tangent, as `iwan::respond_with`) and, when `COUPLED` (inside the
     /// tabulated range), the tension sums ([`TensionSums`], ∂M/∂T only when `TANGENT`).
+    ///
+    /// When the committed state has a stuck tail that covers `curvature`
+    /// ([`super::super::stuck_tail`]), only the sliders before it are returned one by one and
+    /// the tail is added from its sums (the trial state keeps its plastic curvatures and its
+    /// tail); otherwise every slider is, and the trial state gets a new tail at `curvature`.
     #[inline(always)]
     fn one_pass<const TANGENT: bool, const COUPLED: bool>(
         &self,
@@ -135,49 +148,112 @@ impl TensionFamilyLaw {
         curvature: [f64; 2],
         trial: &mut IwanState,
     ) -> (BendingResponse, TensionSums) {
-        let slip = &self.slip_curvature_per_m;
-        let n = slip.len();
+        let n = self.slip_curvature_per_m.len();
+        let old = committed.plastic_curvature_per_m();
         assert_eq!(
-            committed.plastic_curvature_per_m.len(),
+            old.len(),
             n,
             "hysteresis state has the wrong number of elements for this law"
         );
-        trial.match_len(n);
+        // (Not at a NaN tension: the full pass makes every entry of the tangent NaN.)
+        let tail = committed
+            .stuck_tail()
+            .filter(|t| !b.w.is_nan() && t.covers(curvature));
+        let end = tail.map_or(n, |t| t.start);
         let s = self.elastic_stiffness(b);
-        let mut m = [s * curvature[0], s * curvature[1]];
-        let mut t = if TANGENT {
-            [[s, 0.0], [0.0, s]]
-        } else {
-            [[0.0; 2]; 2]
-        };
-        let mut sums = if COUPLED {
-            let ds = self.elastic_stiffness_nm2[b.hi] - self.elastic_stiffness_nm2[b.lo];
-            TensionSums::elastic(ds, dw, curvature)
-        } else {
-            TensionSums::elastic(0.0, 0.0, [0.0; 2])
+        let mut acc = Accumulators {
+            m: [s * curvature[0], s * curvature[1]],
+            t: if TANGENT {
+                [[s, 0.0], [0.0, s]]
+            } else {
+                [[0.0; 2]; 2]
+            },
+            sums: if COUPLED {
+                let ds = self.elastic_stiffness_nm2[b.hi] - self.elastic_stiffness_nm2[b.lo];
+                TensionSums::elastic(ds, dw, curvature)
+            } else {
+                TensionSums::elastic(0.0, 0.0, [0.0; 2])
+            },
         };
         let (lo, hi) = self.stiffness_rows(b);
-        let pairs = committed
-            .plastic_curvature_per_m
-            .iter()
-            .zip(trial.plastic_curvature_per_m.iter_mut());
-        for ((&slip_j, (old, new)), (&l, &h)) in slip.iter().zip(pairs).zip(lo.iter().zip(hi)) {
+        let mut split = TailSplit::new(self.wanted_tail_margin_per_m());
+        let new = trial.prepare_trial(n);
+        self.slider_pass::<TANGENT, COUPLED>(
+            b,
+            dw,
+            curvature,
+            (&old[..end], &mut new[..end]),
+            (&lo[..end], &hi[..end]),
+            &mut acc,
+            &mut split,
+        );
+        match tail {
+            Some(tail) => {
+                new[end..].copy_from_slice(&old[end..]);
+                acc.add_tail::<TANGENT, COUPLED>(tail, b, dw, curvature);
+                let (_, trial_tail) = trial.parts_mut();
+                match trial_tail {
+                    Some(t) => t.clone_from(tail),
+                    None => *trial_tail = Some(tail.clone()),
+                }
+            }
+            None => {
+                let (plastic, trial_tail) = trial.parts_mut();
+                stuck_tail::build(
+                    plastic,
+                    &self.element_stiffness_nm2,
+                    curvature,
+                    split,
+                    trial_tail,
+                );
+            }
+        }
+        let bending = BendingResponse {
+            moment_nm: acc.m,
+            tangent_nm2: acc.t,
+        };
+        (bending, acc.sums)
+    }
+
+    /// The radial return of the sliders of `states` (committed, trial) with their stiffness
+    /// rows `rows` (lo, hi), accumulated into `acc`, their margins into `split`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn slider_pass<const TANGENT: bool, const COUPLED: bool>(
+        &self,
+        b: TensionBracket,
+        dw: f64,
+        curvature: [f64; 2],
+        states: (&[[f64; 2]], &mut [[f64; 2]]),
+        rows: (&[f64], &[f64]),
+        acc: &mut Accumulators,
+        split: &mut TailSplit,
+    ) {
+        let (old, new) = states;
+        let slip = &self.slip_curvature_per_m[..old.len()];
+        let pairs = old.iter().zip(new.iter_mut());
+        let stiff = rows.0.iter().zip(rows.1);
+        for (j, ((&slip_j, (old, new)), (&l, &h))) in slip.iter().zip(pairs).zip(stiff).enumerate()
+        {
             let kj = b.mix(l, h);
             let r = element_return(curvature, *old, slip_j);
             *new = r.plastic;
+            split.push(j, r.margin);
             // The same accumulation on both branches of the return, so that the stuck one
             // (most sliders at most points) is compiled without the slip test.
             let mut accumulate = |stuck: bool| {
-                m[0] += kj * r.elastic[0];
-                m[1] += kj * r.elastic[1];
+                acc.m[0] += kj * r.elastic[0];
+                acc.m[1] += kj * r.elastic[1];
                 if TANGENT {
-                    add_scaled(&mut t, kj, &r.tangent);
+                    add_scaled(&mut acc.t, kj, &r.tangent);
                 }
                 if COUPLED {
                     if stuck {
-                        sums.add::<TANGENT, true>(h - l, dw, curvature, old, &r.plastic);
+                        acc.sums
+                            .add::<TANGENT, true>(h - l, dw, curvature, old, &r.plastic);
                     } else {
-                        sums.add::<TANGENT, false>(h - l, dw, curvature, old, &r.plastic);
+                        acc.sums
+                            .add::<TANGENT, false>(h - l, dw, curvature, old, &r.plastic);
                     }
                 }
             };
@@ -187,10 +263,55 @@ impl TensionFamilyLaw {
                 accumulate(false);
             }
         }
-        let bending = BendingResponse {
-            moment_nm: m,
-            tangent_nm2: t,
-        };
-        (bending, sums)
+    }
+}
+
+/// The running moment, tangent and tension sums of a slider pass.
+struct Accumulators {
+    m: [f64; 2],
+    t: [[f64; 2]; 2],
+    sums: TensionSums,
+}
+
+impl Accumulators {
+    /// Add a stuck tail at `curvature` in bracket `b`: `K·κ − P` to the moment, `K·I` to the
+    /// tangent, and, when `COUPLED`, `½·(ΔK·|κ|² − 2·κ·ΔP + ΔQ)` to ΔΨ, `ΔK·κ − ΔP` to its
+    /// gradient and `dw/dT` times that to ∂M/∂T (`stuck_tail` module documentation).
+    #[inline(always)]
+    fn add_tail<const TANGENT: bool, const COUPLED: bool>(
+        &mut self,
+        tail: &StuckTail,
+        b: TensionBracket,
+        dw: f64,
+        curvature: [f64; 2],
+    ) {
+        let (lo, hi) = (&tail.cases[b.lo], &tail.cases[b.hi]);
+        let k = b.mix(lo.stiffness_nm2, hi.stiffness_nm2);
+        for a in 0..2 {
+            let p = b.mix(lo.moment_offset_nm[a], hi.moment_offset_nm[a]);
+            self.m[a] += k * curvature[a] - p;
+        }
+        if TANGENT {
+            self.t[0][0] += k;
+            self.t[1][1] += k;
+        }
+        if COUPLED {
+            let dk = hi.stiffness_nm2 - lo.stiffness_nm2;
+            let dp = [
+                hi.moment_offset_nm[0] - lo.moment_offset_nm[0],
+                hi.moment_offset_nm[1] - lo.moment_offset_nm[1],
+            ];
+            let dq = hi.energy_offset - lo.energy_offset;
+            let k2 = curvature[0] * curvature[0] + curvature[1] * curvature[1];
+            let kp = curvature[0] * dp[0] + curvature[1] * dp[1];
+            self.sums.delta_psi += 0.5 * (dk * k2 - 2.0 * kp + dq);
+            let g = [dk * curvature[0] - dp[0], dk * curvature[1] - dp[1]];
+            self.sums.grad[0] += g[0];
+            self.sums.grad[1] += g[1];
+            if TANGENT {
+                self.sums.dm_dt[0] += dw * g[0];
+                self.sums.dm_dt[1] += dw * g[1];
+            }
+        }
     }
 }
