@@ -21,7 +21,7 @@
 //! is what lets [`super::TensionFamilyLaw`] vary them with tension.
 
 use super::response::BendingResponse;
-use super::stuck_tail::StuckTail;
+use super::stuck_tail::{self, StuckTail};
 use crate::bending_table::Backbone;
 
 /// The state of a hysteretic bending law at one integration point: the plastic (slip)
@@ -36,7 +36,8 @@ pub struct IwanState {
     /// Plastic curvature vector κp_j of each slider element, 1/m, in the law's element order.
     plastic_curvature_per_m: Vec<[f64; 2]>,
     /// The certainly-stuck sliders of this state, summed (None: not known).
-    tail: Option<StuckTail>,
+    /// (`id` 0: none.)
+    tail: StuckTail,
 }
 
 /// `clone_from` reuses the vectors (a state is copied at every commit and revert).
@@ -48,9 +49,17 @@ impl Clone for IwanState {
         }
     }
 
+    /// With the same tail on both sides only the sliders before it are copied (the rest are
+    /// equal, see `StuckTail::id`).
     fn clone_from(&mut self, source: &Self) {
-        self.plastic_curvature_per_m
-            .clone_from(&source.plastic_curvature_per_m);
+        let n = source.plastic_curvature_per_m.len();
+        let m = stuck_tail::differing_prefix(self.stuck_tail(), source.stuck_tail(), n);
+        if m < n && self.plastic_curvature_per_m.len() == n {
+            self.plastic_curvature_per_m[..m].copy_from_slice(&source.plastic_curvature_per_m[..m]);
+        } else {
+            self.plastic_curvature_per_m
+                .clone_from(&source.plastic_curvature_per_m);
+        }
         self.tail.clone_from(&source.tail);
     }
 }
@@ -73,7 +82,7 @@ impl IwanState {
     pub fn from_plastic_curvatures(plastic_curvature_per_m: Vec<[f64; 2]>) -> Self {
         IwanState {
             plastic_curvature_per_m,
-            tail: None,
+            tail: StuckTail::default(),
         }
     }
 
@@ -85,7 +94,7 @@ impl IwanState {
     /// Give `self` `elements` elements (allocates only if the size differs) and forget its
     /// stuck tail: the caller is about to overwrite the plastic curvatures.
     pub(crate) fn prepare_trial(&mut self, elements: usize) -> &mut [[f64; 2]] {
-        self.tail = None;
+        self.tail.id = 0;
         if self.plastic_curvature_per_m.len() != elements {
             self.plastic_curvature_per_m.resize(elements, [0.0, 0.0]);
         }
@@ -94,11 +103,11 @@ impl IwanState {
 
     /// The stuck tail, if this state has one.
     pub(crate) fn stuck_tail(&self) -> Option<&StuckTail> {
-        self.tail.as_ref()
+        (self.tail.id != 0).then_some(&self.tail)
     }
 
     /// The plastic curvatures to overwrite and the tail slot to fill, together.
-    pub(crate) fn parts_mut(&mut self) -> (&mut [[f64; 2]], &mut Option<StuckTail>) {
+    pub(crate) fn parts_mut(&mut self) -> (&mut [[f64; 2]], &mut StuckTail) {
         (&mut self.plastic_curvature_per_m, &mut self.tail)
     }
 }

@@ -42,6 +42,11 @@ pub(crate) struct CaseSums {
 /// tension case.
 #[derive(Debug, Default, PartialEq)]
 pub(crate) struct StuckTail {
+    /// Which build this is ([`build`] gives every tail a new one, from 1; copies keep it; 0:
+    /// no tail): two states
+    /// whose tails have the same id hold the same plastic curvatures over the tail, copied
+    /// from the same state (the plastic curvatures of a tail are only written with it).
+    pub id: u64,
     /// The first slider of the tail.
     pub start: usize,
     /// κ_ref, 1/m.
@@ -56,6 +61,7 @@ pub(crate) struct StuckTail {
 impl Clone for StuckTail {
     fn clone(&self) -> Self {
         StuckTail {
+            id: self.id,
             start: self.start,
             reference_curvature_per_m: self.reference_curvature_per_m,
             margin_per_m: self.margin_per_m,
@@ -64,6 +70,10 @@ impl Clone for StuckTail {
     }
 
     fn clone_from(&mut self, source: &Self) {
+        if self.id == source.id {
+            return;
+        }
+        self.id = source.id;
         self.start = source.start;
         self.reference_curvature_per_m = source.reference_curvature_per_m;
         self.margin_per_m = source.margin_per_m;
@@ -74,6 +84,18 @@ impl Clone for StuckTail {
 /// Relative safety taken off the margin, so that a slider the bound calls stuck is stuck in
 /// the floating-point return too.
 const MARGIN_SAFETY: f64 = 1e-9;
+
+/// The id of the next tail built (process-wide, so that ids never repeat).
+static NEXT_ID: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+
+/// Where the plastic curvatures of two states can differ: all `n` sliders, or only those
+/// before the tail when both have the same tail (see [`StuckTail::id`]).
+pub(crate) fn differing_prefix(a: Option<&StuckTail>, b: Option<&StuckTail>, n: usize) -> usize {
+    match (a, b) {
+        (Some(a), Some(b)) if a.id == b.id => a.start.min(n),
+        _ => n,
+    }
+}
 
 impl StuckTail {
     /// Whether every slider of the tail certainly sticks at `curvature` (false for a NaN one).
@@ -124,21 +146,22 @@ impl TailSplit {
 
 /// Build the tail of a state `plastic` (κp_j) with stiffness rows `stiffness_nm2`
 /// (`[c * n + j]`, n = `plastic.len()`) at `curvature` from its slider pass `split`, into
-/// `out` (reusing its allocation). `None` when the tail would be empty.
+/// `out` (reusing its allocation); none (`id` 0) when the tail would be empty.
 pub(crate) fn build(
     plastic: &[[f64; 2]],
     stiffness_nm2: &[f64],
     curvature: [f64; 2],
     split: TailSplit,
-    out: &mut Option<StuckTail>,
+    out: &mut StuckTail,
 ) {
     let n = plastic.len();
     let finite = curvature[0].is_finite() && curvature[1].is_finite();
     if split.start >= n || !finite || !split.margin.is_finite() {
-        *out = None;
+        out.id = 0;
         return;
     }
-    let tail = out.get_or_insert_with(StuckTail::default);
+    let tail = out;
+    tail.id = NEXT_ID.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     tail.start = split.start;
     tail.reference_curvature_per_m = curvature;
     tail.margin_per_m = split.margin * (1.0 - MARGIN_SAFETY);

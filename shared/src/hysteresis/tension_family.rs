@@ -56,6 +56,7 @@ pub use fused::TensionTermsResponse;
 use super::backbone_family::BackboneFamily;
 use super::iwan::{respond_with, slip_length, slope_drops, IwanState};
 use super::response::BendingResponse;
+use super::stuck_tail;
 use crate::bending_table::{union_curvature_grid, Backbone, BendingTable};
 
 /// Why a tension family could not be built.
@@ -106,7 +107,7 @@ pub struct TensionFamilyLaw {
 /// curvature: the sliders closer than that to their slip circle are returned one by one at
 /// every evaluation; those farther are summed, and stay so until the curvature has moved by
 /// the margin. Measured on the touchdown and free-hang risers (BENCHMARKS.md, session 9).
-pub const TAIL_MARGIN_FRACTION: f64 = 0.25;
+pub const TAIL_MARGIN_FRACTION: f64 = 0.1;
 
 /// Where an effective tension falls among the tabulated ones: the lower and upper case and
 /// the weight `w` of the upper one (`lo == hi`, `w = 0` outside the range or with one case).
@@ -528,6 +529,8 @@ impl TensionFamilyLaw {
     pub fn dissipation(&self, committed: &IwanState, trial: &IwanState, tension_n: f64) -> f64 {
         let b = self.bracket(tension_n);
         let n = self.element_count();
+        // Two states with the same stuck tail differ only before it.
+        let n = stuck_tail::differing_prefix(committed.stuck_tail(), trial.stuck_tail(), n);
         let before = &committed.plastic_curvature_per_m()[..n];
         let after = &trial.plastic_curvature_per_m()[..n];
         let (lo, hi) = self.stiffness_rows(b);

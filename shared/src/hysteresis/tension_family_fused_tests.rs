@@ -328,3 +328,63 @@ fn the_stored_energy_through_a_stuck_tail_is_the_slider_sum() {
     }
     assert!(with_tail > 100, "states with a tail: {with_tail}");
 }
+
+/// The solver's use of the states: one trial state per point, reused by every iteration,
+/// committed and reverted by `clone_from`. Copies and dissipations that pass over a shared
+/// stuck tail must give the plastic curvatures and dissipation of full copies, bit for bit.
+#[test]
+fn reused_states_with_a_shared_tail_copy_and_dissipate_like_full_copies() {
+    let mut rng = Rng(0x5eed_0000_1111_2222);
+    let mut shared_tails = 0;
+    for law in laws() {
+        let kmax = 2.0 * law.slip_curvatures_per_m().last().unwrap();
+        let (mut committed, mut trial) = (law.initial_state(), law.initial_state());
+        let mut kappa = [0.0, 0.0];
+        for step in 0..500 {
+            let t = 1.0e5 + 2.0e5 * rng.uniform();
+            let size = kmax * [1e-3, 1e-2, 0.1][step % 3];
+            let target = [kappa[0] + rng.sym(size), kappa[1] + rng.sym(size)];
+            // Three iterations converging on the target, each into the same trial state.
+            for it in 0..3 {
+                let f = 0.5 + 0.25 * it as f64;
+                let k = [
+                    kappa[0] + f * (target[0] - kappa[0]),
+                    kappa[1] + f * (target[1] - kappa[1]),
+                ];
+                law.respond_with_tension_terms(&committed, k, t, &mut trial, it < 2);
+                let bare = IwanState::from_plastic_curvatures(
+                    committed.plastic_curvature_per_m().to_vec(),
+                );
+                let mut fresh = law.initial_state();
+                law.respond_with_tension_terms(&bare, k, t, &mut fresh, true);
+                assert_eq!(
+                    state_bits(&trial),
+                    state_bits(&fresh),
+                    "step {step} it {it}"
+                );
+            }
+            let shared = committed.stuck_tail().zip(trial.stuck_tail());
+            shared_tails += usize::from(shared.is_some_and(|(a, b)| a.id == b.id));
+            let full = law.dissipation(
+                &IwanState::from_plastic_curvatures(committed.plastic_curvature_per_m().to_vec()),
+                &IwanState::from_plastic_curvatures(trial.plastic_curvature_per_m().to_vec()),
+                t,
+            );
+            let d = law.dissipation(&committed, &trial, t);
+            assert_eq!(d.to_bits(), full.to_bits(), "step {step}");
+            let (into, from) = if step % 7 == 3 {
+                (&mut trial, &committed) // a cut-back
+            } else {
+                kappa = target;
+                (&mut committed, &trial)
+            };
+            let expected = state_bits(from);
+            into.clone_from(from);
+            assert_eq!(state_bits(into), expected, "step {step}");
+        }
+    }
+    assert!(
+        shared_tails > 100,
+        "steps with a shared tail: {shared_tails}"
+    );
+}

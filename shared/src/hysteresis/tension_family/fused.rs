@@ -177,6 +177,8 @@ impl TensionFamilyLaw {
         };
         let (lo, hi) = self.stiffness_rows(b);
         let mut split = TailSplit::new(self.wanted_tail_margin_per_m());
+        // A trial state with the committed tail already holds its plastic curvatures.
+        let tail_in_trial = stuck_tail::differing_prefix(trial.stuck_tail(), tail, n) < n;
         let new = trial.prepare_trial(n);
         self.slider_pass::<TANGENT, COUPLED>(
             b,
@@ -189,13 +191,11 @@ impl TensionFamilyLaw {
         );
         match tail {
             Some(tail) => {
-                new[end..].copy_from_slice(&old[end..]);
-                acc.add_tail::<TANGENT, COUPLED>(tail, b, dw, curvature);
-                let (_, trial_tail) = trial.parts_mut();
-                match trial_tail {
-                    Some(t) => t.clone_from(tail),
-                    None => *trial_tail = Some(tail.clone()),
+                if !tail_in_trial {
+                    new[end..].copy_from_slice(&old[end..]);
                 }
+                acc.add_tail::<TANGENT, COUPLED>(tail, b, dw, curvature);
+                trial.parts_mut().1.clone_from(tail);
             }
             None => {
                 let (plastic, trial_tail) = trial.parts_mut();
@@ -287,9 +287,13 @@ impl Accumulators {
     ) {
         let (lo, hi) = (&tail.cases[b.lo], &tail.cases[b.hi]);
         let k = b.mix(lo.stiffness_nm2, hi.stiffness_nm2);
-        for a in 0..2 {
-            let p = b.mix(lo.moment_offset_nm[a], hi.moment_offset_nm[a]);
-            self.m[a] += k * curvature[a] - p;
+        for ((m, &c), (&pl, &ph)) in self
+            .m
+            .iter_mut()
+            .zip(&curvature)
+            .zip(lo.moment_offset_nm.iter().zip(&hi.moment_offset_nm))
+        {
+            *m += k * c - b.mix(pl, ph);
         }
         if TANGENT {
             self.t[0][0] += k;
