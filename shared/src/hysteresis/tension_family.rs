@@ -24,6 +24,9 @@
 //! - Dissipation is Σ_j k_j(T)·κ_j·|Δκp_j| at the current tension.
 //! - The cost per integration point is that of one Iwan law on the union grid; the state is
 //!   shared by all tensions, so a tension crossing from one bracket to the next needs nothing.
+//!   [`TensionFamilyLaw::respond_with_tension_terms`] cuts it further: the sliders that a
+//!   small curvature change cannot make slip are summed once per tension case and added in
+//!   O(1) (the stuck tail, `stuck_tail` module).
 //!
 //! # Use in a global analysis
 //! Keep one [`IwanState`] per integration point (committed and trial); the state carries no
