@@ -101,6 +101,13 @@ impl IwanState {
         &mut self.plastic_curvature_per_m
     }
 
+    /// The plastic curvatures before the stuck tail, to overwrite, keeping the tail (valid for
+    /// the sliders after it, which are not exposed); None without a tail.
+    pub(crate) fn head_before_tail_mut(&mut self) -> Option<&mut [[f64; 2]]> {
+        let start = self.stuck_tail()?.start;
+        Some(&mut self.plastic_curvature_per_m[..start])
+    }
+
     /// The stuck tail, if this state has one.
     pub(crate) fn stuck_tail(&self) -> Option<&StuckTail> {
         (self.tail.id != 0).then_some(&self.tail)

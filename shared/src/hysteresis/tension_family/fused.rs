@@ -17,7 +17,7 @@
 //! no tail.
 
 use super::{EnergyTensionDerivatives, TensionBracket, TensionFamilyLaw};
-use crate::hysteresis::iwan::{add_scaled, element_return, IwanState};
+use crate::hysteresis::iwan::{add_scaled, element_return, ElementReturn, IwanState};
 use crate::hysteresis::response::BendingResponse;
 use crate::hysteresis::stuck_tail::{self, StuckTail, TailSplit};
 
@@ -159,7 +159,6 @@ impl TensionFamilyLaw {
         let tail = committed
             .stuck_tail()
             .filter(|t| !b.w.is_nan() && t.covers(curvature));
-        let end = tail.map_or(n, |t| t.start);
         let s = self.elastic_stiffness(b);
         let mut acc = Accumulators {
             m: [s * curvature[0], s * curvature[1]],
@@ -177,27 +176,45 @@ impl TensionFamilyLaw {
         };
         let (lo, hi) = self.stiffness_rows(b);
         let mut split = TailSplit::new(self.wanted_tail_margin_per_m());
-        // A trial state with the committed tail already holds its plastic curvatures.
-        let tail_in_trial = stuck_tail::differing_prefix(trial.stuck_tail(), tail, n) < n;
-        let new = trial.prepare_trial(n);
-        self.slider_pass::<TANGENT, COUPLED>(
-            b,
-            dw,
-            curvature,
-            (&old[..end], &mut new[..end]),
-            (&lo[..end], &hi[..end]),
-            &mut acc,
-            &mut split,
-        );
         match tail {
             Some(tail) => {
-                if !tail_in_trial {
-                    new[end..].copy_from_slice(&old[end..]);
+                let end = tail.start;
+                let rows = (&lo[..end], &hi[..end]);
+                let same_tail = trial.stuck_tail().is_some_and(|t| t.id == tail.id);
+                match trial.head_before_tail_mut().filter(|_| same_tail) {
+                    // The trial state holds this tail already: only the sliders before it
+                    // are written.
+                    Some(new) => self.slider_pass::<TANGENT, COUPLED, false>(
+                        (b, dw, curvature),
+                        (&old[..end], new),
+                        rows,
+                        &mut acc,
+                        &mut split,
+                    ),
+                    None => {
+                        let new = trial.prepare_trial(n);
+                        self.slider_pass::<TANGENT, COUPLED, false>(
+                            (b, dw, curvature),
+                            (&old[..end], &mut new[..end]),
+                            rows,
+                            &mut acc,
+                            &mut split,
+                        );
+                        new[end..].copy_from_slice(&old[end..]);
+                        trial.parts_mut().1.clone_from(tail);
+                    }
                 }
                 acc.add_tail::<TANGENT, COUPLED>(tail, b, dw, curvature);
-                trial.parts_mut().1.clone_from(tail);
             }
             None => {
+                let new = trial.prepare_trial(n);
+                self.slider_pass::<TANGENT, COUPLED, true>(
+                    (b, dw, curvature),
+                    (old, new),
+                    (lo, hi),
+                    &mut acc,
+                    &mut split,
+                );
                 let (plastic, trial_tail) = trial.parts_mut();
                 stuck_tail::build(
                     plastic,
@@ -216,14 +233,12 @@ impl TensionFamilyLaw {
     }
 
     /// The radial return of the sliders of `states` (committed, trial) with their stiffness
-    /// rows `rows` (lo, hi), accumulated into `acc`, their margins into `split`.
-    #[allow(clippy::too_many_arguments)]
+    /// rows `rows` (lo, hi) in bracket `b` (weight derivative `dw`) at `curvature`,
+    /// accumulated into `acc`, and, when `SPLIT`, their margins into `split`.
     #[inline(always)]
-    fn slider_pass<const TANGENT: bool, const COUPLED: bool>(
+    fn slider_pass<const TANGENT: bool, const COUPLED: bool, const SPLIT: bool>(
         &self,
-        b: TensionBracket,
-        dw: f64,
-        curvature: [f64; 2],
+        (b, dw, curvature): (TensionBracket, f64, [f64; 2]),
         states: (&[[f64; 2]], &mut [[f64; 2]]),
         rows: (&[f64], &[f64]),
         acc: &mut Accumulators,
@@ -238,29 +253,16 @@ impl TensionFamilyLaw {
             let kj = b.mix(l, h);
             let r = element_return(curvature, *old, slip_j);
             *new = r.plastic;
-            split.push(j, r.margin);
+            if SPLIT {
+                split.push(j, r.margin);
+            }
             // The same accumulation on both branches of the return, so that the stuck one
             // (most sliders at most points) is compiled without the slip test.
-            let mut accumulate = |stuck: bool| {
-                acc.m[0] += kj * r.elastic[0];
-                acc.m[1] += kj * r.elastic[1];
-                if TANGENT {
-                    add_scaled(&mut acc.t, kj, &r.tangent);
-                }
-                if COUPLED {
-                    if stuck {
-                        acc.sums
-                            .add::<TANGENT, true>(h - l, dw, curvature, old, &r.plastic);
-                    } else {
-                        acc.sums
-                            .add::<TANGENT, false>(h - l, dw, curvature, old, &r.plastic);
-                    }
-                }
-            };
+            let dk = h - l;
             if r.stuck {
-                accumulate(true);
+                acc.add_slider::<TANGENT, COUPLED, true>(kj, dk, dw, curvature, old, &r);
             } else {
-                accumulate(false);
+                acc.add_slider::<TANGENT, COUPLED, false>(kj, dk, dw, curvature, old, &r);
             }
         }
     }
@@ -274,6 +276,32 @@ struct Accumulators {
 }
 
 impl Accumulators {
+    /// Add slider j with stiffness `kj` (difference across the bracket `dk`), committed
+    /// plastic curvature `old` and return `r`: `kj·e_j` to the moment, `kj·∂e_j/∂κ` to the
+    /// tangent (`TANGENT`) and its tension sums (`COUPLED`). The same accumulation on both
+    /// branches of the return, so that the stuck one (`STUCK`: most sliders at most points)
+    /// is compiled without the slip test.
+    #[inline(always)]
+    fn add_slider<const TANGENT: bool, const COUPLED: bool, const STUCK: bool>(
+        &mut self,
+        kj: f64,
+        dk: f64,
+        dw: f64,
+        curvature: [f64; 2],
+        old: &[f64; 2],
+        r: &ElementReturn,
+    ) {
+        self.m[0] += kj * r.elastic[0];
+        self.m[1] += kj * r.elastic[1];
+        if TANGENT {
+            add_scaled(&mut self.t, kj, &r.tangent);
+        }
+        if COUPLED {
+            self.sums
+                .add::<TANGENT, STUCK>(dk, dw, curvature, old, &r.plastic);
+        }
+    }
+
     /// Add a stuck tail at `curvature` in bracket `b`: `K·κ − P` to the moment, `K·I` to the
     /// tangent, and, when `COUPLED`, `½·(ΔK·|κ|² − 2·κ·ΔP + ΔQ)` to ΔΨ, `ΔK·κ − ΔP` to its
     /// gradient and `dw/dT` times that to ∂M/∂T (`stuck_tail` module documentation).
