@@ -35,8 +35,7 @@ use crate::bending_table::Backbone;
 pub struct IwanState {
     /// Plastic curvature vector κp_j of each slider element, 1/m, in the law's element order.
     plastic_curvature_per_m: Vec<[f64; 2]>,
-    /// The certainly-stuck sliders of this state, summed (None: not known).
-    /// (`id` 0: none.)
+    /// The certainly-stuck sliders of this state, summed (`id` 0: none known).
     tail: StuckTail,
 }
 

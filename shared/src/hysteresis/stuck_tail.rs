@@ -26,6 +26,8 @@
 //! plastic curvatures are the same bit for bit. The residual and its tangent stay consistent:
 //! both come from the same sums.
 
+use super::tension_family::TensionBracket;
+
 /// The per-case sums of a tail: Σ k_j, Σ k_j·κp_j, Σ k_j·|κp_j|² over its sliders.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub(crate) struct CaseSums {
@@ -43,9 +45,9 @@ pub(crate) struct CaseSums {
 #[derive(Debug, Default, PartialEq)]
 pub(crate) struct StuckTail {
     /// Which build this is ([`build`] gives every tail a new one, from 1; copies keep it; 0:
-    /// no tail): two states
-    /// whose tails have the same id hold the same plastic curvatures over the tail, copied
-    /// from the same state (the plastic curvatures of a tail are only written with it).
+    /// no tail): two states whose tails have the same id hold the same plastic curvatures
+    /// over the tail, copied from the same state (the plastic curvatures of a tail are only
+    /// written with it).
     pub id: u64,
     /// The first slider of the tail.
     pub start: usize,
@@ -98,6 +100,35 @@ pub(crate) fn differing_prefix(a: Option<&StuckTail>, b: Option<&StuckTail>, n: 
 }
 
 impl StuckTail {
+    /// The tail's sums in tension bracket `b`, each mixed `(1 − w)·lo + w·hi` as the
+    /// stiffnesses are.
+    #[inline]
+    pub fn mixed(&self, b: TensionBracket) -> CaseSums {
+        let (lo, hi) = (&self.cases[b.lo], &self.cases[b.hi]);
+        CaseSums {
+            stiffness_nm2: b.mix(lo.stiffness_nm2, hi.stiffness_nm2),
+            moment_offset_nm: [
+                b.mix(lo.moment_offset_nm[0], hi.moment_offset_nm[0]),
+                b.mix(lo.moment_offset_nm[1], hi.moment_offset_nm[1]),
+            ],
+            energy_offset: b.mix(lo.energy_offset, hi.energy_offset),
+        }
+    }
+
+    /// The tail's sums across bracket `b`, `hi − lo` (for the tension derivatives).
+    #[inline]
+    pub fn across(&self, b: TensionBracket) -> CaseSums {
+        let (lo, hi) = (&self.cases[b.lo], &self.cases[b.hi]);
+        CaseSums {
+            stiffness_nm2: hi.stiffness_nm2 - lo.stiffness_nm2,
+            moment_offset_nm: [
+                hi.moment_offset_nm[0] - lo.moment_offset_nm[0],
+                hi.moment_offset_nm[1] - lo.moment_offset_nm[1],
+            ],
+            energy_offset: hi.energy_offset - lo.energy_offset,
+        }
+    }
+
     /// Whether every slider of the tail certainly sticks at `curvature` (false for a NaN one).
     #[inline]
     pub fn covers(&self, curvature: [f64; 2]) -> bool {

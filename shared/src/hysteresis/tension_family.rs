@@ -511,14 +511,10 @@ impl TensionFamilyLaw {
             sliders += b.mix(l, h) * (e[0] * e[0] + e[1] * e[1]);
         }
         if let Some(t) = tail {
-            let (lo, hi) = (&t.cases[b.lo], &t.cases[b.hi]);
-            let k = b.mix(lo.stiffness_nm2, hi.stiffness_nm2);
-            let p = [
-                b.mix(lo.moment_offset_nm[0], hi.moment_offset_nm[0]),
-                b.mix(lo.moment_offset_nm[1], hi.moment_offset_nm[1]),
-            ];
-            let q = b.mix(lo.energy_offset, hi.energy_offset);
-            sliders += k * k2 - 2.0 * (curvature[0] * p[0] + curvature[1] * p[1]) + q;
+            let s = t.mixed(b);
+            let p = s.moment_offset_nm;
+            sliders += s.stiffness_nm2 * k2 - 2.0 * (curvature[0] * p[0] + curvature[1] * p[1])
+                + s.energy_offset;
         }
         0.5 * (self.elastic_stiffness(b) * k2 + sliders)
     }

@@ -313,27 +313,18 @@ impl Accumulators {
         dw: f64,
         curvature: [f64; 2],
     ) {
-        let (lo, hi) = (&tail.cases[b.lo], &tail.cases[b.hi]);
-        let k = b.mix(lo.stiffness_nm2, hi.stiffness_nm2);
-        for ((m, &c), (&pl, &ph)) in self
-            .m
-            .iter_mut()
-            .zip(&curvature)
-            .zip(lo.moment_offset_nm.iter().zip(&hi.moment_offset_nm))
-        {
-            *m += k * c - b.mix(pl, ph);
+        let s = tail.mixed(b);
+        let k = s.stiffness_nm2;
+        for ((m, &c), &p) in self.m.iter_mut().zip(&curvature).zip(&s.moment_offset_nm) {
+            *m += k * c - p;
         }
         if TANGENT {
             self.t[0][0] += k;
             self.t[1][1] += k;
         }
         if COUPLED {
-            let dk = hi.stiffness_nm2 - lo.stiffness_nm2;
-            let dp = [
-                hi.moment_offset_nm[0] - lo.moment_offset_nm[0],
-                hi.moment_offset_nm[1] - lo.moment_offset_nm[1],
-            ];
-            let dq = hi.energy_offset - lo.energy_offset;
+            let d = tail.across(b);
+            let (dk, dp, dq) = (d.stiffness_nm2, d.moment_offset_nm, d.energy_offset);
             let k2 = curvature[0] * curvature[0] + curvature[1] * curvature[1];
             let kp = curvature[0] * dp[0] + curvature[1] * dp[1];
             self.sums.delta_psi += 0.5 * (dk * k2 - 2.0 * kp + dq);
