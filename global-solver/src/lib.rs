@@ -31,6 +31,9 @@ pub(crate) mod post;
 pub(crate) mod run_checks;
 pub(crate) mod solve;
 
+#[cfg(test)]
+mod simd_tests;
+
 pub use analysis::{load, resolve, Analysis};
 pub use app::{run, DynamicsOutcome, NoObserver, Observer, Outcome};
 pub use run_checks::{demand, practical_bounds};

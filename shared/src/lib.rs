@@ -13,6 +13,7 @@
 //! - [`plot_level`]: `--plots none|summary|all`.
 //! - [`time_grid`]: t = n·Δt without drift, ending exactly at the duration.
 //! - [`plotting`]: the plotting setup (embedded DejaVu Sans font, common chart style).
+//! - [`simd`]: the hot kernels' run-time dispatch to an AVX2 build (same bits as baseline).
 //! - [`vtk`]: ParaView output (`.vtp` PolyData, `.pvd` collection).
 //! - [`warnings`]: counted warnings for `summary.json` (e.g. a table clamped), never silent.
 //! - [`units`]: physical constants and unit conversions (SI everywhere).
@@ -59,6 +60,7 @@ pub mod plotting;
 pub mod provenance;
 pub mod run_dir;
 pub mod run_status;
+pub mod simd;
 pub mod time_grid;
 pub mod units;
 pub mod vtk;

@@ -19,6 +19,7 @@ pub fn exp_map(theta: &Vector3<f64>) -> UnitQuaternion<f64> {
 }
 
 /// The rotation vector of `q`, `|θ| ∈ [0, π]` (the principal logarithm).
+#[inline]
 pub fn log_map(q: &UnitQuaternion<f64>) -> Vector3<f64> {
     let (mut w, mut v) = (q.w, q.imag());
     if w < 0.0 {
@@ -79,6 +80,7 @@ fn d_inverse_tangent_transpose_times(theta: &Vector3<f64>, m: &Vector3<f64>) -> 
 
 /// [`inverse_tangent`] and [`d_inverse_tangent_transpose_times`] together, the coefficients
 /// evaluated once (bit-for-bit the results of the two functions).
+#[inline(always)]
 pub(crate) fn inverse_tangent_and_derivative(
     theta: &Vector3<f64>,
     m: &Vector3<f64>,

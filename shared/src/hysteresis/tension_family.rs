@@ -496,27 +496,34 @@ impl TensionFamilyLaw {
         curvature: [f64; 2],
         tension_n: f64,
     ) -> f64 {
-        let b = self.bracket(tension_n);
-        let k2 = curvature[0] * curvature[0] + curvature[1] * curvature[1];
-        let plastic = state.plastic_curvature_per_m();
-        let n = self.element_count().min(plastic.len());
-        let tail = state
-            .stuck_tail()
-            .filter(|t| t.start <= n && t.cases.len() == self.tensions_n.len());
-        let end = tail.map_or(n, |t| t.start);
-        let (lo, hi) = self.stiffness_rows(b);
-        let mut sliders = 0.0;
-        for ((&l, &h), p) in lo[..end].iter().zip(&hi[..end]).zip(&plastic[..end]) {
-            let e = [curvature[0] - p[0], curvature[1] - p[1]];
-            sliders += b.mix(l, h) * (e[0] * e[0] + e[1] * e[1]);
-        }
-        if let Some(t) = tail {
-            let s = t.mixed(b);
-            let p = s.moment_offset_nm;
-            sliders += s.stiffness_nm2 * k2 - 2.0 * (curvature[0] * p[0] + curvature[1] * p[1])
-                + s.energy_offset;
-        }
-        0.5 * (self.elastic_stiffness(b) * k2 + sliders)
+        // In the CPU's widest vector build ([`crate::simd`]).
+        crate::simd::dispatch(
+            #[inline(always)]
+            || {
+                let b = self.bracket(tension_n);
+                let k2 = curvature[0] * curvature[0] + curvature[1] * curvature[1];
+                let plastic = state.plastic_curvature_per_m();
+                let n = self.element_count().min(plastic.len());
+                let tail = state
+                    .stuck_tail()
+                    .filter(|t| t.start <= n && t.cases.len() == self.tensions_n.len());
+                let end = tail.map_or(n, |t| t.start);
+                let (lo, hi) = self.stiffness_rows(b);
+                let mut sliders = 0.0;
+                for ((&l, &h), p) in lo[..end].iter().zip(&hi[..end]).zip(&plastic[..end]) {
+                    let e = [curvature[0] - p[0], curvature[1] - p[1]];
+                    sliders += b.mix(l, h) * (e[0] * e[0] + e[1] * e[1]);
+                }
+                if let Some(t) = tail {
+                    let s = t.mixed(b);
+                    let p = s.moment_offset_nm;
+                    sliders += s.stiffness_nm2 * k2
+                        - 2.0 * (curvature[0] * p[0] + curvature[1] * p[1])
+                        + s.energy_offset;
+                }
+                0.5 * (self.elastic_stiffness(b) * k2 + sliders)
+            },
+        )
     }
 
     /// Energy dissipated per unit length between `committed` and `trial` at effective tension

@@ -105,6 +105,7 @@ fn chord_frame(n: &ElementNodes) -> ChordFrame {
     }
 }
 
+#[inline(always)]
 fn kinematics(n: &ElementNodes) -> Kinematics {
     let ChordFrame {
         ln,
@@ -287,11 +288,14 @@ pub struct CorotatedFrame {
 }
 
 impl CorotatedFrame {
-    /// The frame of `nodes`.
+    /// The frame of `nodes` (in the CPU's widest vector build, [`riser_shared::simd`]).
     pub fn new(nodes: &ElementNodes) -> Self {
-        Self {
-            kin: kinematics(nodes),
-        }
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || Self {
+                kin: kinematics(nodes),
+            },
+        )
     }
 
     /// The element frame `[r₁ r₂ r₃]` of `nodes` alone, without the local rotations (the
@@ -390,7 +394,30 @@ impl CorotatedFrame {
     /// overwritten). Computed on the 9 independent nodal variables and completed by the
     /// translation invariance of the frame ([`super::spin_map`]): bit for bit the dense
     /// 12×12 evaluation.
+    /// (The CPU's widest vector build, [`riser_shared::simd`].)
     pub(crate) fn write_global_force_and_tangent(
+        &self,
+        local_force: &SVector<f64, 7>,
+        local_tangent: &SMatrix<f64, 7, 7>,
+        force: &mut Vector12,
+        tangent: &mut Matrix12,
+    ) {
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || {
+                self.write_global_force_and_tangent_kernel(
+                    local_force,
+                    local_tangent,
+                    force,
+                    tangent,
+                )
+            },
+        )
+    }
+
+    /// [`Self::write_global_force_and_tangent`]'s body.
+    #[inline(always)]
+    fn write_global_force_and_tangent_kernel(
         &self,
         local_force: &SVector<f64, 7>,
         local_tangent: &SMatrix<f64, 7, 7>,
@@ -413,7 +440,18 @@ impl CorotatedFrame {
     /// into `force` (every entry overwritten): the same operations in the same order, so the
     /// same numbers bit for bit, without the tangent's (the residual-only evaluation,
     /// [`Want::Residual`]).
+    ///
+    /// (In the CPU's widest vector build, [`riser_shared::simd`].)
     pub(crate) fn write_global_force(&self, local_force: &SVector<f64, 7>, force: &mut Vector12) {
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || self.write_global_force_kernel(local_force, force),
+        )
+    }
+
+    /// [`Self::write_global_force`]'s body.
+    #[inline(always)]
+    fn write_global_force_kernel(&self, local_force: &SVector<f64, 7>, force: &mut Vector12) {
         let kin = &self.kin;
         let ti = [inverse_tangent(&kin.theta1), inverse_tangent(&kin.theta2)];
         let fa = spin_force(local_force, &ti);
@@ -426,6 +464,7 @@ impl CorotatedFrame {
     /// forces `f_a = B_aᵀ·f_l` and the tangent `K_a = B_aᵀ k_l B_a + K_h`, where `K_h` is the
     /// derivative of `T_s⁻ᵀ(θ̄)` at fixed end moments; written into `fa` and `ka` (zero on
     /// entry).
+    #[inline(always)]
     fn spin_force_and_tangent(
         &self,
         local_force: &SVector<f64, 7>,
@@ -470,6 +509,7 @@ impl CorotatedFrame {
     /// The geometric terms of the chord's rotation (all local, independent rows and columns):
     /// `N·D − Q·Gᵀ`, with `D` the transverse projector `(I − r₁r₁ᵀ)/lₙ` of the relative
     /// displacement and `Q` the skew matrices of the nodal force blocks `n = Pᵀm̄ = f_local − r·N`.
+    #[inline(always)]
     fn add_chord_geometric_stiffness(
         &self,
         k_local: &mut Matrix9,
@@ -492,6 +532,7 @@ impl CorotatedFrame {
     /// The variation of the frame's spin map at fixed moments: `K −= A` with
     /// `A = ∂(G·m_s)/∂p`, `m_s = m̄₁ + m̄₂`, including the variation of the twist row of `Gᵀ`
     /// through the reference vector q (see [`kinematics`]); independent rows and columns.
+    #[inline(always)]
     fn subtract_frame_spin_variation(
         &self,
         k_local: &mut Matrix9,
@@ -556,6 +597,7 @@ impl CorotatedFrame {
     /// Rotate local nodal forces (independent variables) to global axes: `f = E f_local`
     /// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block is the negative of
     /// node 1's.
+    #[inline(always)]
     fn force_to_global(&self, f_local: &Vector9, force: &mut Vector12) {
         let rr = self.kin.rr;
         let u1 = rr * f_local.fixed_rows::<3>(0);
@@ -574,6 +616,7 @@ impl CorotatedFrame {
     /// Rotate the local tangent (independent variables) to global axes: `K = E K_local Eᵀ`
     /// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block row and column are
     /// the negatives of node 1's.
+    #[inline(always)]
     fn tangent_to_global(&self, k_local: &Matrix9, tangent: &mut Matrix12) {
         let rr = self.kin.rr;
         let rt = rr.transpose();

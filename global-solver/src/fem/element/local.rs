@@ -86,7 +86,26 @@ pub(crate) fn local_response_for(
 /// [`local_response_for`] written into `r` (every field overwritten: the force and tangent
 /// zeroed, then the same sums in the same order, so the same numbers bit for bit), for the
 /// element loop that reuses one response instead of copying ≈ 500 bytes per element.
+/// (In the CPU's widest vector build, [`riser_shared::simd`].)
 pub(crate) fn local_response_into(
+    props: &LocalProperties,
+    d: &SVector<f64, 7>,
+    (committed, trial): (
+        &[SectionState; GAUSS_POINTS],
+        &mut [SectionState; GAUSS_POINTS],
+    ),
+    want: Want,
+    r: &mut LocalResponse,
+) {
+    riser_shared::simd::dispatch(
+        #[inline(always)]
+        || local_response_into_kernel(props, d, (committed, trial), want, r),
+    )
+}
+
+/// [`local_response_into`]'s body.
+#[inline(always)]
+fn local_response_into_kernel(
     props: &LocalProperties,
     d: &SVector<f64, 7>,
     (committed, trial): (

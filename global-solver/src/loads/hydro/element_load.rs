@@ -264,7 +264,25 @@ pub fn element_load<F: ChordFluid + ?Sized>(
 /// buffer instead of moving a 117-number result per element. With [`Want::Residual`] the
 /// derivatives are not formed and keep what `out` held (the fluid is still evaluated as
 /// `options` says, so the force is the same bit for bit).
+///
+/// (In the CPU's widest vector build, [`riser_shared::simd`].)
 pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
+    section: &MorisonSection,
+    chord: &ChordMotion,
+    fluid: &F,
+    options: &LoadOptions,
+    want: Want,
+    out: &mut ElementHydroLoad,
+) {
+    riser_shared::simd::dispatch(
+        #[inline(always)]
+        || element_load_into_kernel(section, chord, fluid, options, want, out),
+    )
+}
+
+/// [`element_load_into`]'s body.
+#[inline(always)]
+fn element_load_into_kernel<F: ChordFluid + ?Sized>(
     section: &MorisonSection,
     chord: &ChordMotion,
     fluid: &F,
@@ -428,6 +446,7 @@ fn add_position_derivative(
 /// [`add_position_derivative`] when the wet part is the whole chord (its limits fixed): the
 /// terms of the moving limits are exact zeros and are left out, which gives the same numbers
 /// with about half the operations.
+#[inline(always)]
 fn add_position_derivative_whole_chord(
     g: &GaussPointLoad,
     c: &ChordGeometry,

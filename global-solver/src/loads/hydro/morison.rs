@@ -184,6 +184,7 @@ impl ChordProjector {
 /// formed once per element) in a relative velocity `relative_velocity` (fluid minus
 /// structure) and fluid acceleration `fluid_acceleration`, with its exact derivatives (see
 /// the module documentation for the terms).
+#[inline(always)]
 pub(crate) fn point_load(
     section: &MorisonSection,
     chord: &ChordProjector,

@@ -360,42 +360,48 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
     tangent: bool,
     out: &mut ElementContact,
 ) {
-    let c = normal_stiffness_n_per_m3 * contact_diameter_m;
-    let delta = [offset_m - ends[0].gap_m, offset_m - ends[1].gap_m];
-    out.reaction_n_per_m = [c * delta[0].max(0.0), c * delta[1].max(0.0)];
-    out.penetration_m = delta;
-    out.touching = false;
-    // A plane seabed: the curve is within the bow bound of its chord, whose gap is linear.
-    if seabed.is_plane() && -delta[0].max(delta[1]) > shape.bow_bound_m() + TOUCHING_GAP_M {
-        return;
-    }
-    let intervals = contact_intervals(seabed, shape, ends, delta, offset_m);
-    if intervals.is_empty() {
-        return;
-    }
-    out.touching = true;
-    out.nodal_contact_length_m = [0.0; 2];
-    if tangent {
-        out.d_force = SMatrix::zeros();
-    }
-    let point = GaussPointContact {
-        seabed,
-        shape,
-        c,
-        offset_m,
-        at_line_end: line_ends.contains(&true),
-    };
-    let mut sums = GaussSums::zeros();
-    for &(a, b) in intervals.as_slice() {
-        let half = 0.5 * (b - a);
-        for &(z, w0) in &GAUSS4 {
-            point.add(a + half * (1.0 + z), w0 * half, tangent, &mut sums, out);
-        }
-    }
-    sums.finish(shape, line_ends, tangent, out);
-    if tangent {
-        add_contact_end_motion(seabed, shape, intervals.as_slice(), out);
-    }
+    // In the CPU's widest vector build ([`riser_shared::simd`]).
+    riser_shared::simd::dispatch(
+        #[inline(always)]
+        || {
+            let c = normal_stiffness_n_per_m3 * contact_diameter_m;
+            let delta = [offset_m - ends[0].gap_m, offset_m - ends[1].gap_m];
+            out.reaction_n_per_m = [c * delta[0].max(0.0), c * delta[1].max(0.0)];
+            out.penetration_m = delta;
+            out.touching = false;
+            // A plane seabed: the curve is within the bow bound of its chord, whose gap is linear.
+            if seabed.is_plane() && -delta[0].max(delta[1]) > shape.bow_bound_m() + TOUCHING_GAP_M {
+                return;
+            }
+            let intervals = contact_intervals(seabed, shape, ends, delta, offset_m);
+            if intervals.is_empty() {
+                return;
+            }
+            out.touching = true;
+            out.nodal_contact_length_m = [0.0; 2];
+            if tangent {
+                out.d_force = SMatrix::zeros();
+            }
+            let point = GaussPointContact {
+                seabed,
+                shape,
+                c,
+                offset_m,
+                at_line_end: line_ends.contains(&true),
+            };
+            let mut sums = GaussSums::zeros();
+            for &(a, b) in intervals.as_slice() {
+                let half = 0.5 * (b - a);
+                for &(z, w0) in &GAUSS4 {
+                    point.add(a + half * (1.0 + z), w0 * half, tangent, &mut sums, out);
+                }
+            }
+            sums.finish(shape, line_ends, tangent, out);
+            if tangent {
+                add_contact_end_motion(seabed, shape, intervals.as_slice(), out);
+            }
+        },
+    )
 }
 
 /// The Gauss sums of one element's contact, before the factor L.

@@ -56,8 +56,28 @@ pub(super) fn remove_mean_moments(
 /// ∂q/∂x = −c·n·nᵀ and Bᵀ·∂q/∂x·B = −c·(Bᵀn)(Bᵀn)ᵀ, a rank-one product of `bt_n` = Bᵀn
 /// (144 products instead of the dense 12×3·3×3·3×12; the same numbers on a flat seabed,
 /// round-off apart on an inclined one); otherwise the dense product.
+/// (The CPU's widest vector build, [`riser_shared::simd`].)
 #[allow(clippy::too_many_arguments)]
 pub(super) fn add_gauss_point_tangent(
+    d_force: &mut SMatrix<f64, 12, 12>,
+    wl: f64,
+    bm: &SMatrix<f64, 3, 12>,
+    dq_dx: &Matrix3<f64>,
+    cl: &Clearance,
+    c: f64,
+    bt_n: &SVector<f64, 12>,
+    d_btq: &SMatrix<f64, 12, 12>,
+) {
+    riser_shared::simd::dispatch(
+        #[inline(always)]
+        || add_gauss_point_tangent_kernel(d_force, wl, bm, dq_dx, cl, c, bt_n, d_btq),
+    )
+}
+
+/// [`add_gauss_point_tangent`]'s body.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn add_gauss_point_tangent_kernel(
     d_force: &mut SMatrix<f64, 12, 12>,
     wl: f64,
     bm: &SMatrix<f64, 3, 12>,

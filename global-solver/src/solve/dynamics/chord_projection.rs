@@ -59,48 +59,54 @@ pub(crate) fn project(
     chords: &Chords<'_>,
     scratch: &mut ProjectionScratch,
 ) {
-    let n = chords.elements.len();
-    let ProjectionScratch {
-        predicted,
-        unit,
-        diag,
-        upper,
-        rhs,
-    } = scratch;
-    predicted.clear();
-    predicted.extend_from_slice(positions);
-    unit.resize(n, Vector3::zeros());
-    diag.resize(n, 0.0);
-    upper.resize(n, 0.0);
-    rhs.resize(n, 0.0);
-    for _ in 0..ITERATIONS {
-        // Linearised at the current x = x_p + Δ: (G·W·Gᵀ + K⁻¹)·λ = g(x) − G·Δ, and the new
-        // x = x_p − W·Gᵀ·λ (the mass term stays anchored at the prediction x_p).
-        for (e, &[a, b]) in chords.elements.iter().enumerate() {
-            let d = positions[b] - positions[a];
-            let l = d.norm();
-            unit[e] = if l > 0.0 { d / l } else { Vector3::zeros() };
-            let moved = (positions[b] - predicted[b]) - (positions[a] - predicted[a]);
-            rhs[e] = l - chords.target_m[e] - unit[e].dot(&moved);
-            let (wa, wb) = (chords.inverse_mass[a], chords.inverse_mass[b]);
-            diag[e] = wa + wb + chords.compliance_m_per_n[e].min(1e150);
-        }
-        for e in 0..n.saturating_sub(1) {
-            let ([a0, b0], [a1, _]) = (chords.elements[e], chords.elements[e + 1]);
-            upper[e] = if b0 == a1 && a0 != a1 {
-                -chords.inverse_mass[b0] * unit[e].dot(&unit[e + 1])
-            } else {
-                0.0
-            };
-        }
-        solve_tridiagonal(diag, upper, rhs);
-        positions.copy_from_slice(predicted);
-        for (e, &[a, b]) in chords.elements.iter().enumerate() {
-            let f = unit[e] * rhs[e];
-            positions[a] += f * chords.inverse_mass[a];
-            positions[b] -= f * chords.inverse_mass[b];
-        }
-    }
+    // In the CPU's widest vector build ([`riser_shared::simd`]).
+    riser_shared::simd::dispatch(
+        #[inline(always)]
+        || {
+            let n = chords.elements.len();
+            let ProjectionScratch {
+                predicted,
+                unit,
+                diag,
+                upper,
+                rhs,
+            } = scratch;
+            predicted.clear();
+            predicted.extend_from_slice(positions);
+            unit.resize(n, Vector3::zeros());
+            diag.resize(n, 0.0);
+            upper.resize(n, 0.0);
+            rhs.resize(n, 0.0);
+            for _ in 0..ITERATIONS {
+                // Linearised at the current x = x_p + Δ: (G·W·Gᵀ + K⁻¹)·λ = g(x) − G·Δ, and the new
+                // x = x_p − W·Gᵀ·λ (the mass term stays anchored at the prediction x_p).
+                for (e, &[a, b]) in chords.elements.iter().enumerate() {
+                    let d = positions[b] - positions[a];
+                    let l = d.norm();
+                    unit[e] = if l > 0.0 { d / l } else { Vector3::zeros() };
+                    let moved = (positions[b] - predicted[b]) - (positions[a] - predicted[a]);
+                    rhs[e] = l - chords.target_m[e] - unit[e].dot(&moved);
+                    let (wa, wb) = (chords.inverse_mass[a], chords.inverse_mass[b]);
+                    diag[e] = wa + wb + chords.compliance_m_per_n[e].min(1e150);
+                }
+                for e in 0..n.saturating_sub(1) {
+                    let ([a0, b0], [a1, _]) = (chords.elements[e], chords.elements[e + 1]);
+                    upper[e] = if b0 == a1 && a0 != a1 {
+                        -chords.inverse_mass[b0] * unit[e].dot(&unit[e + 1])
+                    } else {
+                        0.0
+                    };
+                }
+                solve_tridiagonal(diag, upper, rhs);
+                positions.copy_from_slice(predicted);
+                for (e, &[a, b]) in chords.elements.iter().enumerate() {
+                    let f = unit[e] * rhs[e];
+                    positions[a] += f * chords.inverse_mass[a];
+                    positions[b] -= f * chords.inverse_mass[b];
+                }
+            }
+        },
+    )
 }
 
 /// The chord lengths a step from `start` to `end` predicts to first order: l_e + û_e·(Δx_b −

@@ -243,47 +243,54 @@ pub fn consistent_mass_in_sea(
     elevations_m: &[f64],
     out: &mut Vec<Matrix12>,
 ) {
-    // Written in place (every entry of each matrix overwritten; no copies of 12×12s).
-    out.resize(line.elements.len(), Matrix12::zeros());
-    for (ei, (((el, me), m), g)) in line
-        .elements
-        .iter()
-        .zip(&line.mesh.elements)
-        .zip(masses)
-        .zip(out.iter_mut())
-        .enumerate()
-    {
-        let l = el.local.length_m;
-        let [n1, n2] = me.nodes;
-        let (x1, x2) = (config.positions[n1], config.positions[n2]);
-        let (s1, s2) = if m.added_mass_kg_per_m > 0.0 {
-            wet_shares(
-                height_above_surface(elevations_m, n1, &x1),
-                height_above_surface(elevations_m, n2, &x2),
-            )
-        } else {
-            (0.0, 0.0)
-        };
-        let fully_wet = s1 == 0.5 && s2 == 0.5;
-        let mu_t = m.mass_kg_per_m
-            + if fully_wet {
-                m.added_mass_kg_per_m
-            } else {
-                0.0
-            };
-        let local = LocalMass::new(l, m.mass_kg_per_m, mu_t, 0.5 * m.rotary_inertia_kg_m * l);
-        let r = CorotatedFrame::axes_of(&line.element_nodes(config, ei));
-        rotated_to_global(&local, &r, g);
-        if !fully_wet && s1 + s2 > 0.0 {
-            let t = r.column(0).into_owned();
-            let p = Matrix3::identity() - t * t.transpose();
-            let ma = m.added_mass_kg_per_m * l;
-            for (o, s) in [(0, s1), (6, s2)] {
-                let mut b = g.fixed_view_mut::<3, 3>(o, o);
-                b += p * (ma * s);
+    // In the CPU's widest vector build ([`riser_shared::simd`]).
+    riser_shared::simd::dispatch(
+        #[inline(always)]
+        || {
+            // Written in place (every entry of each matrix overwritten; no copies of 12×12s).
+            out.resize(line.elements.len(), Matrix12::zeros());
+            for (ei, (((el, me), m), g)) in line
+                .elements
+                .iter()
+                .zip(&line.mesh.elements)
+                .zip(masses)
+                .zip(out.iter_mut())
+                .enumerate()
+            {
+                let l = el.local.length_m;
+                let [n1, n2] = me.nodes;
+                let (x1, x2) = (config.positions[n1], config.positions[n2]);
+                let (s1, s2) = if m.added_mass_kg_per_m > 0.0 {
+                    wet_shares(
+                        height_above_surface(elevations_m, n1, &x1),
+                        height_above_surface(elevations_m, n2, &x2),
+                    )
+                } else {
+                    (0.0, 0.0)
+                };
+                let fully_wet = s1 == 0.5 && s2 == 0.5;
+                let mu_t = m.mass_kg_per_m
+                    + if fully_wet {
+                        m.added_mass_kg_per_m
+                    } else {
+                        0.0
+                    };
+                let local =
+                    LocalMass::new(l, m.mass_kg_per_m, mu_t, 0.5 * m.rotary_inertia_kg_m * l);
+                let r = CorotatedFrame::axes_of(&line.element_nodes(config, ei));
+                rotated_to_global(&local, &r, g);
+                if !fully_wet && s1 + s2 > 0.0 {
+                    let t = r.column(0).into_owned();
+                    let p = Matrix3::identity() - t * t.transpose();
+                    let ma = m.added_mass_kg_per_m * l;
+                    for (o, s) in [(0, s1), (6, s2)] {
+                        let mut b = g.fixed_view_mut::<3, 3>(o, o);
+                        b += p * (ma * s);
+                    }
+                }
             }
-        }
-    }
+        },
+    )
 }
 
 /// The element matrices of [`consistent_mass`] assembled into a dense global matrix (for

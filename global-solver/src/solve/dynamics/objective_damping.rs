@@ -170,42 +170,48 @@ impl ObjectiveDamping {
         want: Want,
         out: &mut Vec<LocalForce>,
     ) {
-        let c_d = c.gamma / (c.beta * dt);
-        self.trial_force.iter_mut().for_each(|f| *f = 0.0);
-        self.trial_power_w = 0.0;
-        out.clear();
-        for e in 0..line.elements.len() {
-            let frame = element_frame(line, config, e);
-            let s0 = &self.committed[e];
-            let d = frame.deformations(line.elements[e].local.length_m);
-            let mut s = DeformationState {
-                deformation: d,
-                rate: Vector7::zeros(),
-                acceleration: Vector7::zeros(),
-            };
-            for k in 0..7 {
-                let dq = d[k] - s0.deformation[k];
-                s.rate[k] = c.velocity(dt, dq, s0.rate[k], s0.acceleration[k]);
-                s.acceleration[k] = c.acceleration(dt, dq, s0.rate[k], s0.acceleration[k]);
-            }
-            let cl = &self.local_damping[e];
-            let fv = cl * s.rate;
-            self.trial_power_w += fv.dot(&s.rate);
-            let mut global_force = Vector12::zeros();
-            frame.write_global_force(&fv, &mut global_force);
-            add_force(line, e, &global_force, &mut self.trial_force);
-            out.push(LocalForce {
-                frame,
-                force: fv,
-                tangent: if want.tangent() {
-                    cl * c_d
-                } else {
-                    Matrix7::zeros()
-                },
-                global_force,
-            });
-            self.trial[e] = s;
-        }
+        // In the CPU's widest vector build ([`riser_shared::simd`]).
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || {
+                let c_d = c.gamma / (c.beta * dt);
+                self.trial_force.iter_mut().for_each(|f| *f = 0.0);
+                self.trial_power_w = 0.0;
+                out.clear();
+                for e in 0..line.elements.len() {
+                    let frame = element_frame(line, config, e);
+                    let s0 = &self.committed[e];
+                    let d = frame.deformations(line.elements[e].local.length_m);
+                    let mut s = DeformationState {
+                        deformation: d,
+                        rate: Vector7::zeros(),
+                        acceleration: Vector7::zeros(),
+                    };
+                    for k in 0..7 {
+                        let dq = d[k] - s0.deformation[k];
+                        s.rate[k] = c.velocity(dt, dq, s0.rate[k], s0.acceleration[k]);
+                        s.acceleration[k] = c.acceleration(dt, dq, s0.rate[k], s0.acceleration[k]);
+                    }
+                    let cl = &self.local_damping[e];
+                    let fv = cl * s.rate;
+                    self.trial_power_w += fv.dot(&s.rate);
+                    let mut global_force = Vector12::zeros();
+                    frame.write_global_force(&fv, &mut global_force);
+                    add_force(line, e, &global_force, &mut self.trial_force);
+                    out.push(LocalForce {
+                        frame,
+                        force: fv,
+                        tangent: if want.tangent() {
+                            cl * c_d
+                        } else {
+                            Matrix7::zeros()
+                        },
+                        global_force,
+                    });
+                    self.trial[e] = s;
+                }
+            },
+        )
     }
 
     /// The damping force of a step (as [`Self::local_forces`]) transformed on its own and

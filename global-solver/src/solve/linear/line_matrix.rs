@@ -152,8 +152,22 @@ impl LineMatrix {
     /// `c` (12 entries, the DOFs of `nodes[0]` first). Four 6×6 block additions, each entry
     /// added once; the six entries of a block column are contiguous (column-major blocks),
     /// so the additions vectorise, and the element matrix need not be one 12×12 array.
+    /// (The CPU's widest vector build, [`riser_shared::simd`].)
     #[inline]
     pub fn add_element_columns<'k>(
+        &mut self,
+        nodes: [usize; 2],
+        column: impl Fn(usize) -> &'k [f64; 12],
+    ) {
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || self.add_element_columns_kernel(nodes, column),
+        )
+    }
+
+    /// [`Self::add_element_columns`]' body.
+    #[inline(always)]
+    fn add_element_columns_kernel<'k>(
         &mut self,
         nodes: [usize; 2],
         column: impl Fn(usize) -> &'k [f64; 12],
@@ -355,8 +369,18 @@ impl LineFactorisation {
         Ok(())
     }
 
-    /// The block Thomas elimination; false on a small or non-finite block pivot.
+    /// The block Thomas elimination; false on a small or non-finite block pivot (in the
+    /// CPU's widest vector build, [`riser_shared::simd`]).
     fn factorise_blocks(&mut self, a: &LineMatrix) -> bool {
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || self.factorise_blocks_kernel(a),
+        )
+    }
+
+    /// [`Self::factorise_blocks`]' body.
+    #[inline(always)]
+    fn factorise_blocks_kernel(&mut self, a: &LineMatrix) -> bool {
         let nb = a.node_count();
         self.lu.resize(nb, Lu6::default());
         self.x.resize(nb.saturating_sub(1), ZERO);
@@ -394,7 +418,18 @@ impl LineFactorisation {
         }
     }
 
+    /// The block forward and back substitutions (in the CPU's widest vector build,
+    /// [`riser_shared::simd`]).
     fn solve_blocks(&mut self, b: &mut [f64]) {
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || self.solve_blocks_kernel(b),
+        )
+    }
+
+    /// [`Self::solve_blocks`]' body.
+    #[inline(always)]
+    fn solve_blocks_kernel(&mut self, b: &mut [f64]) {
         let nb = self.lu.len();
         self.y.resize(nb, [0.0; B]);
         for p in 0..nb {

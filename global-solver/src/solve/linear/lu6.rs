@@ -109,6 +109,7 @@ fn backward_row<const J: usize>(lu: &M6, x: &mut M6) {
 impl Lu6 {
     /// Factorise `self.lu` in place; false when a pivot is below `1e-12 × max|S|` (or
     /// not finite).
+    #[inline(always)]
     pub(super) fn factorise(&mut self) -> bool {
         let s = &mut self.lu;
         // max |s_ij| (NaN ignored, as f64::max does).
@@ -127,7 +128,7 @@ impl Lu6 {
     }
 
     /// Solve S·x = b.
-    #[inline]
+    #[inline(always)]
     pub(super) fn solve(&self, b: &V6) -> V6 {
         let mut x = [0.0; B];
         for i in 0..B {
@@ -148,7 +149,7 @@ impl Lu6 {
     }
 
     /// Solve S·X = C for all six columns at once (C given by rows), X into `x`.
-    #[inline]
+    #[inline(always)]
     pub(super) fn solve_matrix(&self, c: &M6, x: &mut M6) {
         for_each_index!(forward_row(&self.lu, &self.perm, c, x));
         for_each_index!(backward_row(&self.lu, x));
@@ -158,7 +159,7 @@ impl Lu6 {
 /// `s −= l·x` (6×6), row by row with the row held in registers (the products of a zero
 /// `l_ij` skipped, as always).
 #[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
-#[inline]
+#[inline(always)]
 pub(super) fn sub_product(s: &mut M6, l: &M6, x: &M6) {
     for (si, li) in s.iter_mut().zip(l) {
         let mut row = *si;
@@ -174,7 +175,7 @@ pub(super) fn sub_product(s: &mut M6, l: &M6, x: &M6) {
 }
 
 /// `y −= l·v`.
-#[inline]
+#[inline(always)]
 pub(super) fn sub_vector(y: &mut V6, l: &M6, v: &V6) {
     for i in 0..B {
         let mut s = 0.0;

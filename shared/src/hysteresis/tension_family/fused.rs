@@ -99,36 +99,48 @@ impl TensionFamilyLaw {
         trial: &mut IwanState,
         with_tangent: bool,
     ) -> TensionTermsResponse {
-        let (b, dw, d2w) = self.blended(tension_n);
-        let coupled = b.lo != b.hi && !b.w.is_nan();
-        let (bending, sums) = match (with_tangent, coupled) {
-            (true, true) => self.one_pass::<true, true>(b, dw, committed, curvature, trial),
-            (true, false) => self.one_pass::<true, false>(b, dw, committed, curvature, trial),
-            (false, true) => self.one_pass::<false, true>(b, dw, committed, curvature, trial),
-            (false, false) => self.one_pass::<false, false>(b, dw, committed, curvature, trial),
-        };
-        let (energy, moment_tension) = if b.w.is_nan() {
-            (EnergyTensionDerivatives::NAN, [f64::NAN; 2])
-        } else if !coupled {
-            (EnergyTensionDerivatives::ZERO, [0.0; 2])
-        } else {
-            let s = sums;
-            let energy = EnergyTensionDerivatives {
-                dpsi_dt: dw * s.delta_psi,
-                d2psi_dt2: d2w * s.delta_psi,
-                d2psi_dt_dkappa: [dw * s.grad[0], dw * s.grad[1]],
-            };
-            (energy, s.dm_dt)
-        };
-        TensionTermsResponse {
-            bending,
-            energy,
-            moment_tension: if with_tangent {
-                moment_tension
-            } else {
-                [0.0; 2]
+        // In the CPU's widest vector build ([`crate::simd`]).
+        crate::simd::dispatch(
+            #[inline(always)]
+            || {
+                let (b, dw, d2w) = self.blended(tension_n);
+                let coupled = b.lo != b.hi && !b.w.is_nan();
+                let (bending, sums) = match (with_tangent, coupled) {
+                    (true, true) => self.one_pass::<true, true>(b, dw, committed, curvature, trial),
+                    (true, false) => {
+                        self.one_pass::<true, false>(b, dw, committed, curvature, trial)
+                    }
+                    (false, true) => {
+                        self.one_pass::<false, true>(b, dw, committed, curvature, trial)
+                    }
+                    (false, false) => {
+                        self.one_pass::<false, false>(b, dw, committed, curvature, trial)
+                    }
+                };
+                let (energy, moment_tension) = if b.w.is_nan() {
+                    (EnergyTensionDerivatives::NAN, [f64::NAN; 2])
+                } else if !coupled {
+                    (EnergyTensionDerivatives::ZERO, [0.0; 2])
+                } else {
+                    let s = sums;
+                    let energy = EnergyTensionDerivatives {
+                        dpsi_dt: dw * s.delta_psi,
+                        d2psi_dt2: d2w * s.delta_psi,
+                        d2psi_dt_dkappa: [dw * s.grad[0], dw * s.grad[1]],
+                    };
+                    (energy, s.dm_dt)
+                };
+                TensionTermsResponse {
+                    bending,
+                    energy,
+                    moment_tension: if with_tangent {
+                        moment_tension
+                    } else {
+                        [0.0; 2]
+                    },
+                }
             },
-        }
+        )
     }
 
     /// The slider pass: the radial return of each slider (trial state, moment and, when

@@ -244,35 +244,42 @@ impl DynamicProblem<'_> {
     /// v₁, a₁ and the incremental rotation vectors at `config`: Newmark's relations on the
     /// increment at the free DOFs, the prescribed motion at the held ones.
     pub(super) fn kinematics(&mut self, config: &Configuration) {
-        let n = self.ndof();
-        let start = self.step.start.as_ref().expect("begin_step first");
-        let (c, dt, t1) = (self.coefficients, self.step.dt, self.step.time_s);
-        let w = &mut self.work;
-        w.v1.resize(n, 0.0);
-        w.a1.resize(n, 0.0);
-        w.theta.resize(config.node_count(), Vector3::zeros());
-        let held = &self.statics.constrained;
-        let nodes = (w.v1.chunks_exact_mut(DOF_PER_NODE))
-            .zip(w.a1.chunks_exact_mut(DOF_PER_NODE))
-            .zip(start.velocity.chunks_exact(DOF_PER_NODE))
-            .zip(start.acceleration.chunks_exact(DOF_PER_NODE))
-            .zip(held.chunks_exact(DOF_PER_NODE))
-            .zip(w.theta.iter_mut());
-        for (node, (((((v1, a1), vn), an), held), theta)) in nodes.enumerate() {
-            let du = config.positions[node] - start.config.positions[node];
-            *theta = log_map(&(config.rotations[node] * start.config.rotations[node].inverse()));
-            let dq = [du.x, du.y, du.z, theta.x, theta.y, theta.z];
-            for k in (0..DOF_PER_NODE).filter(|&k| !held[k]) {
-                v1[k] = c.velocity(dt, dq[k], vn[k], an[k]);
-                a1[k] = c.acceleration(dt, dq[k], vn[k], an[k]);
-            }
-        }
-        for node in 0..config.node_count() {
-            let o = DOF_PER_NODE * node;
-            if self.statics.constrained[o..o + DOF_PER_NODE].contains(&true) {
-                self.held_kinematics(node, t1);
-            }
-        }
+        // In the CPU's widest vector build ([`riser_shared::simd`]).
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || {
+                let n = self.ndof();
+                let start = self.step.start.as_ref().expect("begin_step first");
+                let (c, dt, t1) = (self.coefficients, self.step.dt, self.step.time_s);
+                let w = &mut self.work;
+                w.v1.resize(n, 0.0);
+                w.a1.resize(n, 0.0);
+                w.theta.resize(config.node_count(), Vector3::zeros());
+                let held = &self.statics.constrained;
+                let nodes = (w.v1.chunks_exact_mut(DOF_PER_NODE))
+                    .zip(w.a1.chunks_exact_mut(DOF_PER_NODE))
+                    .zip(start.velocity.chunks_exact(DOF_PER_NODE))
+                    .zip(start.acceleration.chunks_exact(DOF_PER_NODE))
+                    .zip(held.chunks_exact(DOF_PER_NODE))
+                    .zip(w.theta.iter_mut());
+                for (node, (((((v1, a1), vn), an), held), theta)) in nodes.enumerate() {
+                    let du = config.positions[node] - start.config.positions[node];
+                    *theta =
+                        log_map(&(config.rotations[node] * start.config.rotations[node].inverse()));
+                    let dq = [du.x, du.y, du.z, theta.x, theta.y, theta.z];
+                    for k in (0..DOF_PER_NODE).filter(|&k| !held[k]) {
+                        v1[k] = c.velocity(dt, dq[k], vn[k], an[k]);
+                        a1[k] = c.acceleration(dt, dq[k], vn[k], an[k]);
+                    }
+                }
+                for node in 0..config.node_count() {
+                    let o = DOF_PER_NODE * node;
+                    if self.statics.constrained[o..o + DOF_PER_NODE].contains(&true) {
+                        self.held_kinematics(node, t1);
+                    }
+                }
+            },
+        )
     }
 
     /// v₁, a₁ at the held DOFs of `node` at `t1`: its prescribed motion (translations; the
