@@ -1,0 +1,320 @@
+//! The frame's transformation of the local forces and tangent to the global nodal variables
+//! (Battini & Pacoste 2002, eqs. 38–60): `f = Bᵀ·B_aᵀ·f_l` and its consistent tangent with
+//! the geometric terms of the chord and of the frame's spin map, computed on the nine
+//! independent variables and rotated to global axes.
+
+use super::{twist_coefficients, CorotatedFrame, Matrix12, Vector12};
+use crate::fem::element::spin_map::{
+    b_transpose_k_b, b_transpose_times, subtract_skew_times_spin_map, Matrix9, SpinMap, Vector9,
+};
+use crate::fem::rotation::{inverse_tangent, inverse_tangent_and_derivative};
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+impl CorotatedFrame {
+    /// Global nodal forces `f = Bᵀ·B_aᵀ·f_l` conjugate to `[δu₁, δw₁, δu₂, δw₂]` of the local
+    /// forces `f_l = [N, m₁, m₂]`, and their derivative with respect to the nodal variables
+    /// when `∂f_l/∂d = k_l`: `Bᵀ(B_aᵀ k_l B_a + K_h)B` plus the geometric terms of the frame
+    /// (Battini & Pacoste 2002, eq. 38–60), rotated to global axes.
+    pub(crate) fn global_force_and_tangent(
+        &self,
+        local_force: &SVector<f64, 7>,
+        local_tangent: &SMatrix<f64, 7, 7>,
+    ) -> (Vector12, Matrix12) {
+        let mut out = (Vector12::zeros(), Matrix12::zeros());
+        self.write_global_force_and_tangent(local_force, local_tangent, &mut out.0, &mut out.1);
+        out
+    }
+
+    /// [`Self::global_force_and_tangent`] written into `force` and `tangent` (every entry
+    /// overwritten). Computed on the 9 independent nodal variables and completed by the
+    /// translation invariance of the frame ([`crate::fem::element::spin_map`]): bit for bit the dense
+    /// 12×12 evaluation.
+    /// (The CPU's widest vector build, [`riser_shared::simd`].)
+    pub(crate) fn write_global_force_and_tangent(
+        &self,
+        local_force: &SVector<f64, 7>,
+        local_tangent: &SMatrix<f64, 7, 7>,
+        force: &mut Vector12,
+        tangent: &mut Matrix12,
+    ) {
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || {
+                self.write_global_force_and_tangent_kernel(
+                    local_force,
+                    local_tangent,
+                    force,
+                    tangent,
+                )
+            },
+        )
+    }
+
+    /// [`Self::write_global_force_and_tangent`]'s body.
+    #[inline(always)]
+    fn write_global_force_and_tangent_kernel(
+        &self,
+        local_force: &SVector<f64, 7>,
+        local_tangent: &SMatrix<f64, 7, 7>,
+        force: &mut Vector12,
+        tangent: &mut Matrix12,
+    ) {
+        let mut fa = SVector::<f64, 7>::zeros();
+        let mut ka = SMatrix::<f64, 7, 7>::zeros();
+        self.spin_force_and_tangent(local_force, local_tangent, &mut fa, &mut ka);
+        let g = self.spin_coefficients();
+        let f_local = b_transpose_times(&g, &fa);
+        let mut k_local = b_transpose_k_b(&g, &ka);
+        self.add_chord_geometric_stiffness(&mut k_local, &g, &f_local, fa[0]);
+        self.subtract_frame_spin_variation(&mut k_local, &g, &fa);
+        self.force_to_global(&f_local, force);
+        self.tangent_to_global(&k_local, tangent);
+    }
+
+    /// The force of [`Self::write_global_force_and_tangent`] alone, `f = E·Bᵀ·B_aᵀ·f_l`,
+    /// into `force` (every entry overwritten): the same operations in the same order, so the
+    /// same numbers bit for bit, without the tangent's (the residual-only evaluation,
+    /// [`crate::fem::evaluation::Want::Residual`]).
+    ///
+    /// (In the CPU's widest vector build, [`riser_shared::simd`].)
+    pub(crate) fn write_global_force(&self, local_force: &SVector<f64, 7>, force: &mut Vector12) {
+        riser_shared::simd::dispatch(
+            #[inline(always)]
+            || self.write_global_force_kernel(local_force, force),
+        )
+    }
+
+    /// [`Self::write_global_force`]'s body.
+    #[inline(always)]
+    fn write_global_force_kernel(&self, local_force: &SVector<f64, 7>, force: &mut Vector12) {
+        let kin = &self.kin;
+        let ti = [inverse_tangent(&kin.theta1), inverse_tangent(&kin.theta2)];
+        let fa = spin_force(local_force, &ti);
+        let g = self.spin_coefficients();
+        let f_local = b_transpose_times(&g, &fa);
+        self.force_to_global(&f_local, force);
+    }
+
+    /// Local rotations → local spins (the `B_a` map, `T_s⁻¹` of each end rotation): the
+    /// forces `f_a = B_aᵀ·f_l` and the tangent `K_a = B_aᵀ k_l B_a + K_h`, where `K_h` is the
+    /// derivative of `T_s⁻ᵀ(θ̄)` at fixed end moments; written into `fa` and `ka` (zero on
+    /// entry).
+    #[inline(always)]
+    fn spin_force_and_tangent(
+        &self,
+        local_force: &SVector<f64, 7>,
+        local_tangent: &SMatrix<f64, 7, 7>,
+        fa: &mut SVector<f64, 7>,
+        ka: &mut SMatrix<f64, 7, 7>,
+    ) {
+        let kin = &self.kin;
+        let m1 = local_force.fixed_rows::<3>(1).into_owned();
+        let m2 = local_force.fixed_rows::<3>(4).into_owned();
+        let (ti1, dh1) = inverse_tangent_and_derivative(&kin.theta1, &m1);
+        let (ti2, dh2) = inverse_tangent_and_derivative(&kin.theta2, &m2);
+        // B_a = diag(1, T₁⁻¹, T₂⁻¹): f_a = B_aᵀ f_l and B_aᵀ k_l B_a block by block.
+        let ti = [ti1, ti2];
+        *fa = spin_force(local_force, &ti);
+        let k = local_tangent;
+        ka[(0, 0)] = k[(0, 0)];
+        for (a, ta) in ti.iter().enumerate() {
+            let oa = 1 + 3 * a;
+            let row = k.fixed_view::<1, 3>(0, oa) * ta;
+            ka.fixed_view_mut::<1, 3>(0, oa).copy_from(&row);
+            let col = ta.transpose() * k.fixed_view::<3, 1>(oa, 0);
+            ka.fixed_view_mut::<3, 1>(oa, 0).copy_from(&col);
+            for (b, tb) in ti.iter().enumerate() {
+                let ob = 1 + 3 * b;
+                let blk = ta.transpose() * k.fixed_view::<3, 3>(oa, ob) * tb;
+                ka.fixed_view_mut::<3, 3>(oa, ob).copy_from(&blk);
+            }
+        }
+        let kh1 = dh1 * ti1;
+        let kh2 = dh2 * ti2;
+        {
+            let mut b = ka.fixed_view_mut::<3, 3>(1, 1);
+            b += kh1;
+        }
+        {
+            let mut b = ka.fixed_view_mut::<3, 3>(4, 4);
+            b += kh2;
+        }
+    }
+
+    /// The geometric terms of the chord's rotation (all local, independent rows and columns):
+    /// `N·D − Q·Gᵀ`, with `D` the transverse projector `(I − r₁r₁ᵀ)/lₙ` of the relative
+    /// displacement and `Q` the skew matrices of the nodal force blocks `n = Pᵀm̄ = f_local − r·N`.
+    #[inline(always)]
+    fn add_chord_geometric_stiffness(
+        &self,
+        k_local: &mut Matrix9,
+        g: &SpinMap,
+        f_local: &Vector9,
+        n: f64,
+    ) {
+        let ln = self.kin.ln;
+        for c in 1..3 {
+            k_local[(c, c)] += 1.0 * n / ln;
+        }
+        let nv = [
+            Vector3::new(f_local[0] + n, f_local[1], f_local[2]),
+            f_local.fixed_rows::<3>(3).into_owned(),
+            f_local.fixed_rows::<3>(6).into_owned(),
+        ];
+        subtract_skew_times_spin_map(k_local, g, &nv);
+    }
+
+    /// The variation of the frame's spin map at fixed moments: `K −= A` with
+    /// `A = ∂(G·m_s)/∂p`, `m_s = m̄₁ + m̄₂`, including the variation of the twist row of `Gᵀ`
+    /// through the reference vector q (see [`super::kinematics`]); independent rows and columns.
+    #[inline(always)]
+    fn subtract_frame_spin_variation(
+        &self,
+        k_local: &mut Matrix9,
+        g: &SpinMap,
+        fa: &SVector<f64, 7>,
+    ) {
+        let kin = &self.kin;
+        let ln = kin.ln;
+        let ms = Vector3::new(fa[1] + fa[4], fa[2] + fa[5], fa[3] + fa[6]);
+        // ∇(1/lₙ) = −r/lₙ² with r = ∇lₙ = (−e₀ + e₆) (local).
+        let mut d_inv_ln = Vector9::zeros();
+        d_inv_ln[0] = 1.0 / (ln * ln);
+        let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
+        let eta = q[0] / q[1];
+        // Gradients of the local components qᵢₓ, qᵢ_y, pᵢₓ, pᵢ_z.
+        let gq = [
+            [grad_q(g, &qa, 0, 0), grad_q(g, &qa, 0, 1)],
+            [grad_q(g, &qb, 1, 0), grad_q(g, &qb, 1, 1)],
+        ];
+        let gp = [
+            [grad_q(g, &pa, 0, 0), grad_q(g, &pa, 0, 2)],
+            [grad_q(g, &pb, 1, 0), grad_q(g, &pb, 1, 2)],
+        ];
+        let c = twist_coefficients(&q, &qa, &qb, &pa, &pb);
+        let (q_y, t, s) = (q[1], c.translation, c.spin);
+        // Column by column (every entry in registers), each in the order of the vector
+        // expressions ∇qₓ = ½(∇q₁ₓ + ∇q₂ₓ), ∇q_y = ½(∇q₁_y + ∇q₂_y + ∇p₁_z + ∇p₂_z),
+        // ∇(num/q_y) = (∇num − ∇q_y·num/q_y)/q_y, and the rows of A:
+        //   row 2 = (∇η/lₙ + ∇(1/lₙ)·η)·m_sx + ∇(1/lₙ)·m_sy,
+        //   row 1 = −(∇t/lₙ + ∇(1/lₙ)·t)·m_sx − ∇(1/lₙ)·m_sz  (t = c.translation),
+        //   spin rows ∇(spin coefficient)·m_sx; rows 8 and 7 (node 2's translation) are the
+        // negatives of rows 2 and 1 and follow from them in `to_global`.
+        for col in 0..9 {
+            let dil = d_inv_ln[col];
+            let (gq1x, gq1y) = (gq[0][0][col], gq[0][1][col]);
+            let (gq2x, gq2y) = (gq[1][0][col], gq[1][1][col]);
+            let (gp1x, gp1z) = (gp[0][0][col], gp[0][1][col]);
+            let (gp2x, gp2z) = (gp[1][0][col], gp[1][1][col]);
+            let dqx = (gq1x + gq2x) * 0.5;
+            let dqy = (gq1y + gq2y + gp1z + gp2z) * 0.5;
+            let d_ratio = |dnum: f64, value: f64| (dnum - dqy * value) / q_y;
+            let d_eta = d_ratio(dqx, eta);
+            let d_trans = d_ratio((gp1x + gp2x) * 0.5, t);
+            let row2 = (d_eta / ln + dil * eta) * ms[0] + dil * ms[1];
+            let row1 = (d_trans / ln + dil * t) * (-ms[0]) - dil * ms[2];
+            let spin = [
+                d_ratio((gq1y + gp1z) * 0.5, s[0][0]) * ms[0],
+                d_ratio(gq1x * -0.5, s[0][1]) * ms[0],
+                d_ratio(gp1x * -0.5, s[0][2]) * ms[0],
+                d_ratio((gq2y + gp2z) * 0.5, s[1][0]) * ms[0],
+                d_ratio(gq2x * -0.5, s[1][1]) * ms[0],
+                d_ratio(gp2x * -0.5, s[1][2]) * ms[0],
+            ];
+            k_local[(2, col)] -= row2;
+            k_local[(1, col)] -= row1;
+            for (i, v) in spin.iter().enumerate() {
+                k_local[(3 + i, col)] -= v;
+            }
+        }
+    }
+
+    /// Rotate local nodal forces (independent variables) to global axes: `f = E f_local`
+    /// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block is the negative of
+    /// node 1's.
+    #[inline(always)]
+    fn force_to_global(&self, f_local: &Vector9, force: &mut Vector12) {
+        let rr = self.kin.rr;
+        let u1 = rr * f_local.fixed_rows::<3>(0);
+        force.fixed_rows_mut::<3>(0).copy_from(&u1);
+        force
+            .fixed_rows_mut::<3>(3)
+            .copy_from(&(rr * f_local.fixed_rows::<3>(3)));
+        for r in 0..3 {
+            force[6 + r] = -u1[r];
+        }
+        force
+            .fixed_rows_mut::<3>(9)
+            .copy_from(&(rr * f_local.fixed_rows::<3>(6)));
+    }
+
+    /// Rotate the local tangent (independent variables) to global axes: `K = E K_local Eᵀ`
+    /// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block row and column are
+    /// the negatives of node 1's.
+    #[inline(always)]
+    fn tangent_to_global(&self, k_local: &Matrix9, tangent: &mut Matrix12) {
+        let rr = self.kin.rr;
+        let rt = rr.transpose();
+        // Full block of each independent block: u₁, w₁, w₂; u₂ = −u₁ by translation invariance.
+        const FULL: [usize; 3] = [0, 1, 3];
+        for (bi, &fi) in FULL.iter().enumerate() {
+            for (bj, &fj) in FULL.iter().enumerate() {
+                let blk = rr * k_local.fixed_view::<3, 3>(3 * bi, 3 * bj) * rt;
+                put_block(tangent, fi, fj, &blk, false);
+                if bi == 0 {
+                    put_block(tangent, 2, fj, &blk, true);
+                }
+                if bj == 0 {
+                    put_block(tangent, fi, 2, &blk, true);
+                }
+                if bi == 0 && bj == 0 {
+                    put_block(tangent, 2, 2, &blk, false);
+                }
+            }
+        }
+    }
+}
+
+/// Gradient (local, at the independent variables of [`crate::fem::element::spin_map`]) of the local component j
+/// of a nodal vector vᵢ (an axis of node i's triad): `∇v_ij = G·(e_j × v̂ᵢ) + Wᵢ·(v̂ᵢ × e_j)`.
+#[inline(always)]
+fn grad_q(g: &SpinMap, qi: &Vector3<f64>, node: usize, j: usize) -> Vector9 {
+    let e = Vector3::ith(j, 1.0);
+    let mut grad = g.g_times(&e.cross(qi));
+    let w = qi.cross(&e);
+    let o = 3 + 3 * node;
+    for c in 0..3 {
+        grad[o + c] += w[c];
+    }
+    grad
+}
+
+/// The local spin forces `f_a = B_aᵀ·f_l` of the local forces `f_l = [N, m₁, m₂]`,
+/// `B_a = diag(1, T₁⁻¹, T₂⁻¹)` with `ti` the inverse tangents of the two end rotations.
+#[inline(always)]
+fn spin_force(local_force: &SVector<f64, 7>, ti: &[Matrix3<f64>; 2]) -> SVector<f64, 7> {
+    let m1 = local_force.fixed_rows::<3>(1).into_owned();
+    let m2 = local_force.fixed_rows::<3>(4).into_owned();
+    let mut fa = SVector::<f64, 7>::zeros();
+    fa[0] = local_force[0];
+    fa.fixed_rows_mut::<3>(1)
+        .copy_from(&(ti[0].transpose() * m1));
+    fa.fixed_rows_mut::<3>(4)
+        .copy_from(&(ti[1].transpose() * m2));
+    fa
+}
+
+/// Write `blk` (or `−blk`) into the 3×3 block `(fi, fj)` of `tangent` (scalar negations: a
+/// unary minus on an nalgebra matrix compiles to a slow element-wise loop, BENCHMARKS.md
+/// session 4).
+#[inline(always)]
+fn put_block(tangent: &mut Matrix12, fi: usize, fj: usize, blk: &Matrix3<f64>, negative: bool) {
+    let mut dst = tangent.fixed_view_mut::<3, 3>(3 * fi, 3 * fj);
+    if negative {
+        for (d, x) in dst.iter_mut().zip(blk.iter()) {
+            *d = -*x;
+        }
+    } else {
+        dst.copy_from(blk);
+    }
+}
