@@ -86,6 +86,7 @@ pub(crate) fn local_response_for(
 /// [`local_response_for`] written into `r` (every field overwritten: the force and tangent
 /// zeroed, then the same sums in the same order, so the same numbers bit for bit), for the
 /// element loop that reuses one response instead of copying ≈ 500 bytes per element.
+///
 /// (In the CPU's widest vector build, [`riser_shared::simd`].)
 pub(crate) fn local_response_into(
     props: &LocalProperties,
@@ -99,28 +100,15 @@ pub(crate) fn local_response_into(
 ) {
     riser_shared::simd::dispatch(
         #[inline(always)]
-        || local_response_into_kernel(props, d, (committed, trial), want, r),
+        || {
+            r.force = SVector::zeros();
+            r.tangent = SMatrix::zeros();
+            let n = add_axial_and_torsion(props, d, &mut r.force, &mut r.tangent);
+            for g in 0..GAUSS_POINTS {
+                add_bending_at_gauss_point(props, d, n, g, &committed[g], &mut trial[g], want, r);
+            }
+        },
     )
-}
-
-/// [`local_response_into`]'s body.
-#[inline(always)]
-fn local_response_into_kernel(
-    props: &LocalProperties,
-    d: &SVector<f64, 7>,
-    (committed, trial): (
-        &[SectionState; GAUSS_POINTS],
-        &mut [SectionState; GAUSS_POINTS],
-    ),
-    want: Want,
-    r: &mut LocalResponse,
-) {
-    r.force = SVector::zeros();
-    r.tangent = SMatrix::zeros();
-    let n = add_axial_and_torsion(props, d, &mut r.force, &mut r.tangent);
-    for g in 0..GAUSS_POINTS {
-        add_bending_at_gauss_point(props, d, n, g, &committed[g], &mut trial[g], want, r);
-    }
 }
 
 /// The linear axial and torsion terms, `N = EA·ū/l₀` and `T = GJ·(θ̄₂ₓ − θ̄₁ₓ)/l₀`, into the

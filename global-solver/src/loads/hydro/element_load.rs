@@ -276,111 +276,100 @@ pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
 ) {
     riser_shared::simd::dispatch(
         #[inline(always)]
-        || element_load_into_kernel(section, chord, fluid, options, want, out),
-    )
-}
-
-/// [`element_load_into`]'s body.
-#[inline(always)]
-fn element_load_into_kernel<F: ChordFluid + ?Sized>(
-    section: &MorisonSection,
-    chord: &ChordMotion,
-    fluid: &F,
-    options: &LoadOptions,
-    want: Want,
-    out: &mut ElementHydroLoad,
-) {
-    if want.tangent() {
-        *out = ElementHydroLoad::zero();
-    } else {
-        // Every field of ElementHydroLoad::zero() but the derivatives.
-        out.force_n = SVector::zeros();
-        out.added_mass_kg = SMatrix::zeros();
-        out.wet_interval = [0.0, 0.0];
-        out.wet_length_m = 0.0;
-    }
-    let [x1, x2] = &chord.position_m;
-    let [v1, v2] = &chord.velocity_m_per_s;
-    let d = x2 - x1;
-    let length = d.norm();
-    if length <= 0.0 {
-        return;
-    }
-    let Some(wet) = wet_part(fluid, x1, x2) else {
-        return;
-    };
-    let t = d / length;
-    let projector = ChordProjector::new(section, &t);
-    let p = projector.normal_projector;
-    let [xi0, xi1] = wet.xi;
-    let span = xi1 - xi0;
-    out.wet_interval = wet.xi;
-    out.wet_length_m = span * length;
-    let dv_struct = v2 - v1;
-    // The wet part is the whole chord: its limits do not move with the nodes.
-    let whole_chord = wet
-        .d_xi_d_x
-        .iter()
-        .flatten()
-        .all(|v| *v == Vector3::zeros());
-    for (r, w) in gauss_iter(options.gauss_points) {
-        let xi = xi0 + span * r;
-        let n = [1.0 - xi, xi];
-        let x = x1 + xi * d;
-        let vs = v1 + xi * dv_struct;
-        let fl = fluid.kinematics(xi, &x, options.position_derivative);
-        let u = fl.velocity_m_per_s - vs;
-        let wg = w * span * length;
-        if !want.tangent() {
-            let f = point_force(section, &t, &u, &fl.acceleration_m_per_s2);
-            for (a, n_a) in n.iter().enumerate() {
-                let mut seg = out.force_n.fixed_rows_mut::<3>(3 * a);
-                seg += wg * n_a * f;
+        || {
+            if want.tangent() {
+                *out = ElementHydroLoad::zero();
+            } else {
+                // Every field of ElementHydroLoad::zero() but the derivatives.
+                out.force_n = SVector::zeros();
+                out.added_mass_kg = SMatrix::zeros();
+                out.wet_interval = [0.0, 0.0];
+                out.wet_length_m = 0.0;
             }
-            continue;
-        }
-        let pl = point_load(section, &projector, &u, &fl.acceleration_m_per_s2);
-        let f = pl.force_n_per_m;
-        for (a, n_a) in n.iter().enumerate() {
-            let mut seg = out.force_n.fixed_rows_mut::<3>(3 * a);
-            seg += wg * n_a * f;
-        }
-        if options.velocity_derivative {
-            for a in 0..2 {
-                for b in 0..2 {
-                    let mut blk = out.d_force_d_v.fixed_view_mut::<3, 3>(3 * a, 3 * b);
-                    blk -= wg * n[a] * n[b] * pl.d_force_d_relative_velocity;
+            let [x1, x2] = &chord.position_m;
+            let [v1, v2] = &chord.velocity_m_per_s;
+            let d = x2 - x1;
+            let length = d.norm();
+            if length <= 0.0 {
+                return;
+            }
+            let Some(wet) = wet_part(fluid, x1, x2) else {
+                return;
+            };
+            let t = d / length;
+            let projector = ChordProjector::new(section, &t);
+            let p = projector.normal_projector;
+            let [xi0, xi1] = wet.xi;
+            let span = xi1 - xi0;
+            out.wet_interval = wet.xi;
+            out.wet_length_m = span * length;
+            let dv_struct = v2 - v1;
+            // The wet part is the whole chord: its limits do not move with the nodes.
+            let whole_chord = wet
+                .d_xi_d_x
+                .iter()
+                .flatten()
+                .all(|v| *v == Vector3::zeros());
+            for (r, w) in gauss_iter(options.gauss_points) {
+                let xi = xi0 + span * r;
+                let n = [1.0 - xi, xi];
+                let x = x1 + xi * d;
+                let vs = v1 + xi * dv_struct;
+                let fl = fluid.kinematics(xi, &x, options.position_derivative);
+                let u = fl.velocity_m_per_s - vs;
+                let wg = w * span * length;
+                if !want.tangent() {
+                    let f = point_force(section, &t, &u, &fl.acceleration_m_per_s2);
+                    for (a, n_a) in n.iter().enumerate() {
+                        let mut seg = out.force_n.fixed_rows_mut::<3>(3 * a);
+                        seg += wg * n_a * f;
+                    }
+                    continue;
+                }
+                let pl = point_load(section, &projector, &u, &fl.acceleration_m_per_s2);
+                let f = pl.force_n_per_m;
+                for (a, n_a) in n.iter().enumerate() {
+                    let mut seg = out.force_n.fixed_rows_mut::<3>(3 * a);
+                    seg += wg * n_a * f;
+                }
+                if options.velocity_derivative {
+                    for a in 0..2 {
+                        for b in 0..2 {
+                            let mut blk = out.d_force_d_v.fixed_view_mut::<3, 3>(3 * a, 3 * b);
+                            blk -= wg * n[a] * n[b] * pl.d_force_d_relative_velocity;
+                        }
+                    }
+                }
+                if options.position_derivative {
+                    let gauss = GaussPointLoad {
+                        r,
+                        w,
+                        wg,
+                        n,
+                        fluid: &fl,
+                        fluid_gradients: fluid.may_have_gradients(),
+                        load: &pl,
+                    };
+                    let chord = ChordGeometry {
+                        d: &d,
+                        t: &t,
+                        p: &p,
+                        length,
+                        span,
+                        dv_struct: &dv_struct,
+                    };
+                    if whole_chord {
+                        add_position_derivative_whole_chord(&gauss, &chord, &mut out.d_force_d_x);
+                    } else {
+                        add_position_derivative(&gauss, &chord, &wet, &mut out.d_force_d_x);
+                    }
                 }
             }
-        }
-        if options.position_derivative {
-            let gauss = GaussPointLoad {
-                r,
-                w,
-                wg,
-                n,
-                fluid: &fl,
-                fluid_gradients: fluid.may_have_gradients(),
-                load: &pl,
-            };
-            let chord = ChordGeometry {
-                d: &d,
-                t: &t,
-                p: &p,
-                length,
-                span,
-                dv_struct: &dv_struct,
-            };
-            if whole_chord {
-                add_position_derivative_whole_chord(&gauss, &chord, &mut out.d_force_d_x);
-            } else {
-                add_position_derivative(&gauss, &chord, &wet, &mut out.d_force_d_x);
+            if let Some(form) = options.added_mass {
+                out.added_mass_kg = added_mass_matrix(section, length, &p, wet.xi, form);
             }
-        }
-    }
-    if let Some(form) = options.added_mass {
-        out.added_mass_kg = added_mass_matrix(section, length, &p, wet.xi, form);
-    }
+        },
+    )
 }
 
 /// ∂d/∂x_b, and N_b'(ξ).

@@ -56,7 +56,8 @@ pub(super) fn remove_mean_moments(
 /// ∂q/∂x = −c·n·nᵀ and Bᵀ·∂q/∂x·B = −c·(Bᵀn)(Bᵀn)ᵀ, a rank-one product of `bt_n` = Bᵀn
 /// (144 products instead of the dense 12×3·3×3·3×12; the same numbers on a flat seabed,
 /// round-off apart on an inclined one); otherwise the dense product.
-/// (The CPU's widest vector build, [`riser_shared::simd`].)
+///
+/// (In the CPU's widest vector build, [`riser_shared::simd`].)
 #[allow(clippy::too_many_arguments)]
 pub(super) fn add_gauss_point_tangent(
     d_force: &mut SMatrix<f64, 12, 12>,
@@ -70,38 +71,24 @@ pub(super) fn add_gauss_point_tangent(
 ) {
     riser_shared::simd::dispatch(
         #[inline(always)]
-        || add_gauss_point_tangent_kernel(d_force, wl, bm, dq_dx, cl, c, bt_n, d_btq),
+        || {
+            if cl.d_normal_d_x != Matrix3::zeros() {
+                *d_force += wl * (bm.transpose() * dq_dx * bm + d_btq);
+                return;
+            }
+            // Entry by entry, in the columns' storage order (the same operations as
+            // `column(j) += (g·bt_n[j] + d_btq.column(j))·wl`, bit for bit).
+            let g: SVector<f64, 12> = bt_n * (-c);
+            let (into, from) = (d_force.as_mut_slice(), d_btq.as_slice());
+            for j in 0..12 {
+                let b = bt_n[j];
+                for i in 0..12 {
+                    let k = 12 * j + i;
+                    into[k] += (g[i] * b + from[k]) * wl;
+                }
+            }
+        },
     )
-}
-
-/// [`add_gauss_point_tangent`]'s body.
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn add_gauss_point_tangent_kernel(
-    d_force: &mut SMatrix<f64, 12, 12>,
-    wl: f64,
-    bm: &SMatrix<f64, 3, 12>,
-    dq_dx: &Matrix3<f64>,
-    cl: &Clearance,
-    c: f64,
-    bt_n: &SVector<f64, 12>,
-    d_btq: &SMatrix<f64, 12, 12>,
-) {
-    if cl.d_normal_d_x != Matrix3::zeros() {
-        *d_force += wl * (bm.transpose() * dq_dx * bm + d_btq);
-        return;
-    }
-    // Entry by entry, in the columns' storage order (the same operations as
-    // `column(j) += (g·bt_n[j] + d_btq.column(j))·wl`, bit for bit).
-    let g: SVector<f64, 12> = bt_n * (-c);
-    let (into, from) = (d_force.as_mut_slice(), d_btq.as_slice());
-    for j in 0..12 {
-        let b = bt_n[j];
-        for i in 0..12 {
-            let k = 12 * j + i;
-            into[k] += (g[i] * b + from[k]) * wl;
-        }
-    }
 }
 
 /// The part of ∂(nodal contact length)/∂q from the motion of the contact ends: at a root

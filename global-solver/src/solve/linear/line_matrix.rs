@@ -152,7 +152,8 @@ impl LineMatrix {
     /// `c` (12 entries, the DOFs of `nodes[0]` first). Four 6×6 block additions, each entry
     /// added once; the six entries of a block column are contiguous (column-major blocks),
     /// so the additions vectorise, and the element matrix need not be one 12×12 array.
-    /// (The CPU's widest vector build, [`riser_shared::simd`].)
+    ///
+    /// (In the CPU's widest vector build, [`riser_shared::simd`].)
     #[inline]
     pub fn add_element_columns<'k>(
         &mut self,
@@ -161,22 +162,14 @@ impl LineMatrix {
     ) {
         riser_shared::simd::dispatch(
             #[inline(always)]
-            || self.add_element_columns_kernel(nodes, column),
+            || {
+                let [a, b] = nodes;
+                add_block::<0, 0>(&mut self.block_mut(a, a).data.0, &column);
+                add_block::<0, B>(&mut self.block_mut(a, b).data.0, &column);
+                add_block::<B, 0>(&mut self.block_mut(b, a).data.0, &column);
+                add_block::<B, B>(&mut self.block_mut(b, b).data.0, &column);
+            },
         )
-    }
-
-    /// [`Self::add_element_columns`]' body.
-    #[inline(always)]
-    fn add_element_columns_kernel<'k>(
-        &mut self,
-        nodes: [usize; 2],
-        column: impl Fn(usize) -> &'k [f64; 12],
-    ) {
-        let [a, b] = nodes;
-        add_block::<0, 0>(&mut self.block_mut(a, a).data.0, &column);
-        add_block::<0, B>(&mut self.block_mut(a, b).data.0, &column);
-        add_block::<B, 0>(&mut self.block_mut(b, a).data.0, &column);
-        add_block::<B, B>(&mut self.block_mut(b, b).data.0, &column);
     }
 
     /// The 6×6 block holding the 3×3 block at DOFs `(i₀, j₀)` and the block's first row and
@@ -374,32 +367,28 @@ impl LineFactorisation {
     fn factorise_blocks(&mut self, a: &LineMatrix) -> bool {
         riser_shared::simd::dispatch(
             #[inline(always)]
-            || self.factorise_blocks_kernel(a),
+            || {
+                let nb = a.node_count();
+                self.lu.resize(nb, Lu6::default());
+                self.x.resize(nb.saturating_sub(1), ZERO);
+                self.lower.resize(nb.saturating_sub(1), ZERO);
+                for p in 0..nb {
+                    let lu = &mut self.lu[p];
+                    lu.lu = rows(&a.diagonal[p]);
+                    if p > 0 {
+                        self.lower[p - 1] = rows(&a.lower[p - 1]);
+                        sub_product(&mut lu.lu, &self.lower[p - 1], &self.x[p - 1]);
+                    }
+                    if !lu.factorise() {
+                        return false;
+                    }
+                    if p + 1 < nb {
+                        lu.solve_matrix(&rows(&a.upper[p]), &mut self.x[p]);
+                    }
+                }
+                true
+            },
         )
-    }
-
-    /// [`Self::factorise_blocks`]' body.
-    #[inline(always)]
-    fn factorise_blocks_kernel(&mut self, a: &LineMatrix) -> bool {
-        let nb = a.node_count();
-        self.lu.resize(nb, Lu6::default());
-        self.x.resize(nb.saturating_sub(1), ZERO);
-        self.lower.resize(nb.saturating_sub(1), ZERO);
-        for p in 0..nb {
-            let lu = &mut self.lu[p];
-            lu.lu = rows(&a.diagonal[p]);
-            if p > 0 {
-                self.lower[p - 1] = rows(&a.lower[p - 1]);
-                sub_product(&mut lu.lu, &self.lower[p - 1], &self.x[p - 1]);
-            }
-            if !lu.factorise() {
-                return false;
-            }
-            if p + 1 < nb {
-                lu.solve_matrix(&rows(&a.upper[p]), &mut self.x[p]);
-            }
-        }
-        true
     }
 
     /// Solve `A·x = b` in place (`b` becomes x) with the last factorisation. `Err` when the
@@ -423,30 +412,26 @@ impl LineFactorisation {
     fn solve_blocks(&mut self, b: &mut [f64]) {
         riser_shared::simd::dispatch(
             #[inline(always)]
-            || self.solve_blocks_kernel(b),
+            || {
+                let nb = self.lu.len();
+                self.y.resize(nb, [0.0; B]);
+                for p in 0..nb {
+                    let mut y: V6 = b[B * p..B * p + B].try_into().expect("six entries");
+                    if p > 0 {
+                        sub_vector(&mut y, &self.lower[p - 1], &self.y[p - 1]);
+                    }
+                    self.y[p] = self.lu[p].solve(&y);
+                }
+                let mut next = self.y[nb - 1];
+                b[B * (nb - 1)..].copy_from_slice(&next);
+                for p in (0..nb - 1).rev() {
+                    let mut xp = self.y[p];
+                    sub_vector(&mut xp, &self.x[p], &next);
+                    b[B * p..B * p + B].copy_from_slice(&xp);
+                    next = xp;
+                }
+            },
         )
-    }
-
-    /// [`Self::solve_blocks`]' body.
-    #[inline(always)]
-    fn solve_blocks_kernel(&mut self, b: &mut [f64]) {
-        let nb = self.lu.len();
-        self.y.resize(nb, [0.0; B]);
-        for p in 0..nb {
-            let mut y: V6 = b[B * p..B * p + B].try_into().expect("six entries");
-            if p > 0 {
-                sub_vector(&mut y, &self.lower[p - 1], &self.y[p - 1]);
-            }
-            self.y[p] = self.lu[p].solve(&y);
-        }
-        let mut next = self.y[nb - 1];
-        b[B * (nb - 1)..].copy_from_slice(&next);
-        for p in (0..nb - 1).rev() {
-            let mut xp = self.y[p];
-            sub_vector(&mut xp, &self.x[p], &next);
-            b[B * p..B * p + B].copy_from_slice(&xp);
-            next = xp;
-        }
     }
 }
 

@@ -29,7 +29,8 @@ impl CorotatedFrame {
     /// overwritten). Computed on the 9 independent nodal variables and completed by the
     /// translation invariance of the frame ([`crate::fem::element::spin_map`]): bit for bit the dense
     /// 12×12 evaluation.
-    /// (The CPU's widest vector build, [`riser_shared::simd`].)
+    ///
+    /// (In the CPU's widest vector build, [`riser_shared::simd`].)
     pub(crate) fn write_global_force_and_tangent(
         &self,
         local_force: &SVector<f64, 7>,
@@ -40,35 +41,18 @@ impl CorotatedFrame {
         riser_shared::simd::dispatch(
             #[inline(always)]
             || {
-                self.write_global_force_and_tangent_kernel(
-                    local_force,
-                    local_tangent,
-                    force,
-                    tangent,
-                )
+                let mut fa = SVector::<f64, 7>::zeros();
+                let mut ka = SMatrix::<f64, 7, 7>::zeros();
+                self.spin_force_and_tangent(local_force, local_tangent, &mut fa, &mut ka);
+                let g = self.spin_coefficients();
+                let f_local = b_transpose_times(&g, &fa);
+                let mut k_local = b_transpose_k_b(&g, &ka);
+                self.add_chord_geometric_stiffness(&mut k_local, &g, &f_local, fa[0]);
+                self.subtract_frame_spin_variation(&mut k_local, &g, &fa);
+                self.force_to_global(&f_local, force);
+                self.tangent_to_global(&k_local, tangent);
             },
         )
-    }
-
-    /// [`Self::write_global_force_and_tangent`]'s body.
-    #[inline(always)]
-    fn write_global_force_and_tangent_kernel(
-        &self,
-        local_force: &SVector<f64, 7>,
-        local_tangent: &SMatrix<f64, 7, 7>,
-        force: &mut Vector12,
-        tangent: &mut Matrix12,
-    ) {
-        let mut fa = SVector::<f64, 7>::zeros();
-        let mut ka = SMatrix::<f64, 7, 7>::zeros();
-        self.spin_force_and_tangent(local_force, local_tangent, &mut fa, &mut ka);
-        let g = self.spin_coefficients();
-        let f_local = b_transpose_times(&g, &fa);
-        let mut k_local = b_transpose_k_b(&g, &ka);
-        self.add_chord_geometric_stiffness(&mut k_local, &g, &f_local, fa[0]);
-        self.subtract_frame_spin_variation(&mut k_local, &g, &fa);
-        self.force_to_global(&f_local, force);
-        self.tangent_to_global(&k_local, tangent);
     }
 
     /// The force of [`Self::write_global_force_and_tangent`] alone, `f = E·Bᵀ·B_aᵀ·f_l`,
@@ -80,19 +64,15 @@ impl CorotatedFrame {
     pub(crate) fn write_global_force(&self, local_force: &SVector<f64, 7>, force: &mut Vector12) {
         riser_shared::simd::dispatch(
             #[inline(always)]
-            || self.write_global_force_kernel(local_force, force),
+            || {
+                let kin = &self.kin;
+                let ti = [inverse_tangent(&kin.theta1), inverse_tangent(&kin.theta2)];
+                let fa = spin_force(local_force, &ti);
+                let g = self.spin_coefficients();
+                let f_local = b_transpose_times(&g, &fa);
+                self.force_to_global(&f_local, force);
+            },
         )
-    }
-
-    /// [`Self::write_global_force`]'s body.
-    #[inline(always)]
-    fn write_global_force_kernel(&self, local_force: &SVector<f64, 7>, force: &mut Vector12) {
-        let kin = &self.kin;
-        let ti = [inverse_tangent(&kin.theta1), inverse_tangent(&kin.theta2)];
-        let fa = spin_force(local_force, &ti);
-        let g = self.spin_coefficients();
-        let f_local = b_transpose_times(&g, &fa);
-        self.force_to_global(&f_local, force);
     }
 
     /// Local rotations → local spins (the `B_a` map, `T_s⁻¹` of each end rotation): the

@@ -17,29 +17,26 @@ use nalgebra::Vector3;
 /// product (`gemv`), so the result is the same bit for bit, with the loops unrolled and
 /// vectorised. Not inlined: inlined into [`DynamicProblem::mass_times`] its registers
 /// spilled (≈ 500 instructions per element with the gathers, ≈ 310 as a call, issue 18).
-/// (The CPU's widest vector build, [`riser_shared::simd`].)
+///
+/// (In the CPU's widest vector build, [`riser_shared::simd`].)
 #[inline(never)]
 fn element_product(me: &crate::fem::element::Matrix12, x: &[f64; 12]) -> [f64; 12] {
     riser_shared::simd::dispatch(
         #[inline(always)]
-        || element_product_kernel(me, x),
+        || {
+            let m = me.as_slice();
+            let mut y = [0.0; 12];
+            for (yi, mi) in y.iter_mut().zip(&m[..12]) {
+                *yi = mi * x[0];
+            }
+            for (j, &xj) in x.iter().enumerate().skip(1) {
+                for (yi, mi) in y.iter_mut().zip(&m[12 * j..12 * j + 12]) {
+                    *yi += mi * xj;
+                }
+            }
+            y
+        },
     )
-}
-
-/// [`element_product`]'s body.
-#[inline(always)]
-fn element_product_kernel(me: &crate::fem::element::Matrix12, x: &[f64; 12]) -> [f64; 12] {
-    let m = me.as_slice();
-    let mut y = [0.0; 12];
-    for (yi, mi) in y.iter_mut().zip(&m[..12]) {
-        *yi = mi * x[0];
-    }
-    for (j, &xj) in x.iter().enumerate().skip(1) {
-        for (yi, mi) in y.iter_mut().zip(&m[12 * j..12 * j + 12]) {
-            *yi += mi * xj;
-        }
-    }
-    y
 }
 
 /// The six DOFs of the node whose first DOF is `o`.
@@ -52,37 +49,30 @@ fn node_dofs(x: &[f64], o: usize) -> &[f64; 6] {
 /// tangents `t` of its two nodes: for node b, columns `6b+3..6b+6` become
 /// `k[:, 6b+3..6b+6]·T_b`, each entry `(k₀·T₀ⱼ + k₁·T₁ⱼ) + k₂·T₂ⱼ` as nalgebra's row
 /// vector times matrix sums it (bit for bit).
+///
+/// (In the CPU's widest vector build, [`riser_shared::simd`].)
 #[allow(clippy::needless_range_loop)] // index loops: vectorised (the iterator form was not)
-/// (The CPU's widest vector build, [`riser_shared::simd`].)
 #[inline(never)] // inlined, its loops were not vectorised in this crate's release profile
 fn rotational_columns(k: &[[f64; 12]; 12], t: [&nalgebra::Matrix3<f64>; 2]) -> [[[f64; 12]; 3]; 2] {
     riser_shared::simd::dispatch(
         #[inline(always)]
-        || rotational_columns_kernel(k, t),
-    )
-}
-
-/// [`rotational_columns`]' body.
-#[allow(clippy::needless_range_loop)] // index loops: vectorised (the iterator form was not)
-#[inline(always)]
-fn rotational_columns_kernel(
-    k: &[[f64; 12]; 12],
-    t: [&nalgebra::Matrix3<f64>; 2],
-) -> [[[f64; 12]; 3]; 2] {
-    let mut rotational = [[[0.0f64; 12]; 3]; 2];
-    for b in 0..2 {
-        // T by columns: tn[j][m] = T[(m, j)].
-        let tn = &t[b].data.0;
-        let (k0, k1, k2) = (&k[6 * b + 3], &k[6 * b + 4], &k[6 * b + 5]);
-        for j in 0..3 {
-            let tj = &tn[j];
-            let col = &mut rotational[b][j];
-            for r in 0..12 {
-                col[r] = k0[r] * tj[0] + k1[r] * tj[1] + k2[r] * tj[2];
+        || {
+            let mut rotational = [[[0.0f64; 12]; 3]; 2];
+            for b in 0..2 {
+                // T by columns: tn[j][m] = T[(m, j)].
+                let tn = &t[b].data.0;
+                let (k0, k1, k2) = (&k[6 * b + 3], &k[6 * b + 4], &k[6 * b + 5]);
+                for j in 0..3 {
+                    let tj = &tn[j];
+                    let col = &mut rotational[b][j];
+                    for r in 0..12 {
+                        col[r] = k0[r] * tj[0] + k1[r] * tj[1] + k2[r] * tj[2];
+                    }
+                }
             }
-        }
-    }
-    rotational
+            rotational
+        },
+    )
 }
 
 impl DynamicProblem<'_> {
