@@ -36,7 +36,7 @@ thread_local! {
 pub fn dispatch<R>(kernel: impl FnOnce() -> R) -> R {
     #[cfg(target_arch = "x86_64")]
     {
-        if !BASELINE_ONLY.with(Cell::get) && std::arch::is_x86_feature_detected!("avx2") {
+        if !BASELINE_ONLY.with(Cell::get) && dispatches_to_avx2() {
             // SAFETY: the CPU supports AVX2 (checked just above), the only feature `avx2`
             // is compiled with.
             return unsafe { avx2(kernel) };
@@ -69,6 +69,7 @@ pub fn baseline<R>(work: impl FnOnce() -> R) -> R {
 }
 
 /// Whether [`dispatch`] picks the AVX2 build on this CPU (outside [`baseline`]).
+#[inline(always)]
 pub fn dispatches_to_avx2() -> bool {
     #[cfg(target_arch = "x86_64")]
     {
