@@ -21,6 +21,15 @@
 //! iterations go on as they would have (the same numbers: a residual-only evaluation
 //! computes the residual as a full one does). On the touchdown riser the tangent is 56 % of
 //! an evaluation and the guess fails at 0–2 % of the steps (BENCHMARKS.md, session 6).
+//!
+//! An iterate reached by a full correction above the tolerances but within
+//! [`criteria::PROBE_FACTOR`] of them is **probed** when the system keeps its factorisation:
+//! evaluated without its tangent, and judged by its simplified Newton correction
+//! δ̄ = −K⁻¹·r with the last factorised tangent (Deuflhard's error estimate,
+//! [`criteria::simplified_error_estimate`]): converged if its residual is within tolerance
+//! and the estimated error within the correction tolerances; else a chord step with δ̄
+//! when δ̄ contracts, else its tangent is computed. In a calm time step that is one tangent
+//! per step instead of two (BENCHMARKS.md, session 11).
 
 use super::round_off::{residual_floor, FLOOR_FACTOR};
 use crate::fem::assembly::Assembly;
@@ -31,10 +40,16 @@ use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
 use serde::Serialize;
 
 mod criteria;
+mod iterate;
+mod line_search;
 mod measure;
+mod probe;
 
-use criteria::{corrections_within_tolerance, error_estimate, trial_want};
+use criteria::{corrections_within_tolerance, error_estimate, trial_want, worth_probing};
+use iterate::Iterate;
+use line_search::{line_search, line_search_needed, two_cycle};
 use measure::{correction_maxima, floor_ratio, ratio_to_floor, Merit};
+use probe::{judge_probe, Probe, ProbeBackoff};
 
 /// What Newton iterates on.
 pub trait NewtonSystem {
@@ -52,9 +67,10 @@ pub trait NewtonSystem {
     /// SQP methods, Nocedal & Wright 2006, *Numerical Optimization*, §15.6): `config` is
     /// `start` plus the full correction; the system may move it to remove the step's
     /// second-order error in a stiff, constraint-like part of its residual (the chord
-    /// lengths of a near-inextensible line). Called only for iterates evaluated with their
-    /// tangent (never for one that may end the iterations), so the converged state is a
-    /// root of the residual as without it. The default: none.
+    /// lengths of a near-inextensible line). Called for every full Newton step whose
+    /// correction is not within tolerance (never for one whose iterate is accepted on its
+    /// correction alone); an iterate is always judged where it then is, so a converged state
+    /// is a root of the residual as without it. The default: none.
     fn correct_step(&mut self, _start: &Configuration, _config: &mut Configuration) {}
     /// The load scale of the current loads (total applied weight and point loads, N) and
     /// the mean element length (m), for the scale-aware default tolerances. The default:
@@ -96,8 +112,8 @@ pub trait NewtonSystem {
 
 /// The buffers of one [`solve`] (the trial assembly, the correction, the configuration at the
 /// start of an iteration, the round-off floor), kept by systems solved many times so that a
-/// solve allocates and copies nothing; the contents never carry over (every buffer is
-/// overwritten before it is read).
+/// solve allocates and copies nothing; the buffers' contents never carry over (every buffer
+/// is overwritten before it is read), the probing record does ([`ProbeBackoff`]).
 #[derive(Debug, Clone, Default)]
 pub struct NewtonScratch {
     trial: Option<Assembly>,
@@ -105,6 +121,8 @@ pub struct NewtonScratch {
     start: Option<Configuration>,
     floor: Vec<f64>,
     constrained: Vec<bool>,
+    /// The one record that does carry over: how the last probes went.
+    probes: ProbeBackoff,
 }
 
 /// The scale of the applied loads of a system (see [`NewtonSystem::load_scale`]).
@@ -201,13 +219,17 @@ impl NewtonFailure {
 }
 
 /// The correction `K₀·δ = −r` of a **chord step** into `delta` (zero at held DOFs), with
-/// the system's kept factorisation of the last tangent `K₀`: taken (once in a row) after an
-/// iterate whose corrections met their tolerances was evaluated without its tangent and
-/// its residual was not yet within tolerance. That iterate's tangent differs from `K₀` by
-/// O(|δ|) of the small last correction, so the chord step (one step of modified Newton)
-/// contracts its residual by O(|δ|) too, for a solve with the kept factors instead of a
-/// tangent evaluation and a factorisation. Its iterate is tested as any other (with its
-/// tangent computed if it does not end the iterations).
+/// the system's kept factorisation of the last tangent `K₀`; also the **simplified Newton
+/// correction** that judges a probed iterate ([`judge_probe`]). A chord step is taken after
+/// an iterate evaluated without its tangent that did not end the iterations: one whose
+/// corrections met their tolerances but whose residual was not yet within tolerance, or a
+/// probed one whose simplified correction contracts fast enough; and again after a chord
+/// step whose contraction promises the tolerance within [`CHORD_STEPS_AHEAD`]. That iterate's tangent
+/// differs from `K₀` by O(|δ|) of the small last correction, so the chord step (one step of
+/// modified Newton) contracts its residual by O(|δ|) too, for a solve with the kept factors
+/// instead of a tangent evaluation and a factorisation. Its iterate is tested as any other
+/// (with its tangent computed if it does not end the iterations), and undone if it does
+/// not reduce the residual.
 fn chord_correction<S: NewtonSystem>(
     system: &mut S,
     work: &Assembly,
@@ -227,9 +249,6 @@ fn copy_configuration(dst: &mut Configuration, src: &Configuration) {
     dst.positions.clone_from(&src.positions);
     dst.rotations.clone_from(&src.rotations);
 }
-
-/// Growth of the scaled residual over one full Newton step that engages the line search.
-const LINE_SEARCH_TRIGGER: f64 = 1.0e3;
 
 /// Iterate from `config` to equilibrium. On return `work` holds the evaluation at the final
 /// configuration (its residual at held DOFs = support reactions). On failure `config` is left
@@ -260,6 +279,7 @@ fn solve_with<S: NewtonSystem>(
         start,
         floor,
         constrained,
+        probes,
     } = scratch;
     constrained.clear();
     constrained.extend_from_slice(system.constrained());
@@ -296,20 +316,24 @@ fn solve_with<S: NewtonSystem>(
     // Chord steps ([`chord_correction`]): possible when the system keeps its factorisation;
     // whether the next correction is one.
     let (keeps_factorisation, mut chord_step) = (system.kept_factorisation().is_some(), false);
+    let may_probe = keeps_factorisation && probes.allows();
+    // Whether `delta` already holds the next chord step's correction (a probe's simplified
+    // correction, computed to judge it).
+    let mut chord_in_delta = false;
     for iteration in 1..=settings.max_iterations {
         if !(fr.is_finite() && mr.is_finite()) {
             return Err(NewtonFailure::NonFinite { iteration });
         }
         let after_chord_step = std::mem::take(&mut chord_step);
-        if after_chord_step {
-            chord_correction(system, work, constrained, delta)
-        } else {
-            correction(system, work, constrained, delta)
-        }
-        .map_err(|e| NewtonFailure::Singular {
+        let singular = |e: SingularMatrix| NewtonFailure::Singular {
             iteration,
             equation: e.equation,
-        })?;
+        };
+        if !after_chord_step {
+            correction(system, work, constrained, delta).map_err(singular)?;
+        } else if !std::mem::take(&mut chord_in_delta) {
+            chord_correction(system, work, constrained, delta).map_err(singular)?;
+        }
         if delta.iter().any(|d| !d.is_finite()) {
             return Err(NewtonFailure::NonFinite { iteration });
         }
@@ -317,11 +341,20 @@ fn solve_with<S: NewtonSystem>(
         let m0 = measure.merit;
         config.apply(delta, 1.0);
         let full_step = correction_maxima(delta, 1.0);
-        let want = trial_want(error_estimate(full_step, previous), settings);
+        let mut want = trial_want(error_estimate(full_step, previous), settings);
+        // An iterate whose correction was not within tolerance but close (`worth_probing`)
+        // is probed: evaluated without its tangent and judged by its simplified correction.
+        let probe = want == Want::Tangent
+            && may_probe
+            && !after_chord_step
+            && worth_probing(full_step, settings);
         if want == Want::Tangent {
-            // Not at an iterate that may end the iterations: its correction must not add
-            // to the error the tolerances bound.
+            // A correction not within tolerance: its second-order error is removed before
+            // the iterate is evaluated (a probed iterate is judged where it then is).
             system.correct_step(start, config);
+        }
+        if probe {
+            want = Want::Residual;
         }
         system.evaluate_for(config, trial_work, want);
         let mut trial_measure = scaled.measure(trial_work);
@@ -363,7 +396,7 @@ fn solve_with<S: NewtonSystem>(
         } else {
             correction_maxima(delta, alpha)
         };
-        let it = Iterate {
+        let mut it = Iterate {
             iteration,
             alpha,
             residual: (fr, mr),
@@ -376,8 +409,21 @@ fn solve_with<S: NewtonSystem>(
         if work.evaluated == Want::Residual {
             // The iterate was evaluated without its tangent because it could end the
             // iterations (`trial_want`): it does, or its tangent is computed now.
-            let converged = it.within_tolerance(settings);
-            chord_step = !converged && keeps_factorisation && !after_chord_step && alpha == 1.0;
+            let converged = if probe && alpha == 1.0 {
+                chord_correction(system, work, constrained, delta).map_err(singular)?;
+                let judged = judge_probe(&mut it, correction_maxima(delta, 1.0), settings);
+                probes.record(judged);
+                chord_in_delta = judged == Probe::ChordStep;
+                chord_step = chord_in_delta;
+                judged == Probe::Converged
+            } else {
+                let converged = it.within_tolerance(settings);
+                // A chord step after a residual-only iterate; again after a chord step whose
+                // contraction promises the tolerance within a few more.
+                let again = !after_chord_step || it.chord_steps_pay(m1 / m0);
+                chord_step = !converged && keeps_factorisation && again && alpha == 1.0;
+                converged
+            };
             log_residual_only(iteration, converged, chord_step);
             if converged {
                 return Ok(NewtonOutcome {
@@ -445,103 +491,6 @@ fn correction<S: NewtonSystem>(
 fn negated_residual(work: &Assembly, constrained: &[bool], delta: &mut [f64]) {
     for ((d, &r), &c) in delta.iter_mut().zip(&work.residual).zip(constrained) {
         *d = if c { 0.0 } else { -r };
-    }
-}
-
-/// Safeguard line search: the plain Newton step of a beam routinely raises the
-/// out-of-balance in its first iterations (a transverse step stretches the chords) and is
-/// still the fastest route, so backtracking is engaged only when the full step is
-/// non-finite, or raises the scaled residual by [`LINE_SEARCH_TRIGGER`] after the third
-/// iteration. (A tenfold trigger cut the pre-asymptotic steps of large-rotation stages to
-/// 1/16 and tripled the iteration count of the seed cantilever.)
-/// Whether the full step of iteration `iteration` lands where the full step two iterations
-/// before did (merits `m1` and `m_before_last` equal to 1e-9): Newton alternating between
-/// two states (seen at stick/slip switches of the hysteretic law and in compressed cable
-/// zones), which only a shorter step breaks.
-fn two_cycle(iteration: u32, m1: f64, m_before_last: f64) -> bool {
-    iteration > 3 && (m1 - m_before_last).abs() <= 1e-9 * m1
-}
-
-fn line_search_needed(iteration: u32, m0: f64, m1: f64) -> bool {
-    !m1.is_finite() || (iteration > 3 && m1 > LINE_SEARCH_TRIGGER * m0)
-}
-
-/// Backtracking from the full step (merits `m0` at `start`, `m1` after the full step): halve the step until
-/// the merit falls below `m0` or the step is below 0.1, keep the best step seen. Leaves
-/// `config` at `start + α·δ` and its evaluation in `trial` (with its tangent when a shorter
-/// step was tried; else as the full step's was evaluated); returns α.
-fn line_search<S: NewtonSystem>(
-    system: &mut S,
-    config: &mut Configuration,
-    start: &Configuration,
-    delta: &[f64],
-    trial: &mut Assembly,
-    scaled: &Merit<'_>,
-    (m0, m1): (f64, f64),
-) -> f64 {
-    let mut best = (m1, 1.0);
-    let mut a = 1.0;
-    while best.0 > m0 && a > 0.1 {
-        a *= 0.5;
-        copy_configuration(config, start);
-        config.apply(delta, a);
-        // Only the merit is read of a trial step; the step kept is evaluated in full below.
-        system.evaluate_for(config, trial, Want::Residual);
-        let m = scaled.of(trial);
-        if m < best.0 {
-            best = (m, a);
-        }
-    }
-    if best.1 != 1.0 || a != 1.0 {
-        copy_configuration(config, start);
-        config.apply(delta, best.1);
-        system.evaluate(config, trial);
-    }
-    best.1
-}
-
-/// What one iteration reached: the step length α, the largest out-of-balance (force N,
-/// moment N·m) and its tolerances, the largest correction (m, rad).
-struct Iterate {
-    iteration: u32,
-    alpha: f64,
-    residual: (f64, f64),
-    tolerance: (f64, f64),
-    correction: (f64, f64),
-    /// The estimated error of the iterate ([`error_estimate`]), m and rad.
-    error: (f64, f64),
-}
-
-impl Iterate {
-    /// Corrections and out-of-balance within their tolerances: the first criterion of
-    /// [`termination`].
-    fn within_tolerance(&self, settings: &NewtonSettings) -> bool {
-        corrections_within_tolerance(self.error, settings) && self.residual_within_tolerance()
-    }
-
-    /// The largest out-of-balance force and moment within their tolerances.
-    fn residual_within_tolerance(&self) -> bool {
-        let ((fr, mr), (tf, tm)) = (self.residual, self.tolerance);
-        fr <= tf && mr <= tm
-    }
-
-    /// Diagnostics: one debug line per iteration (`-vv`).
-    fn log(&self) {
-        if log::log_enabled!(log::Level::Debug) {
-            let Iterate {
-                iteration,
-                alpha,
-                residual: (fr, mr),
-                tolerance: (tf, tm),
-                correction: (du, dw),
-                error: (eu, ew),
-            } = *self;
-            log::debug!(
-                "Newton iteration {iteration}: step {alpha}, residual {fr:.3e} N {mr:.3e} N·m \
-                 (tolerance {tf:.1e}, {tm:.1e}), largest correction {du:.3e} m {dw:.3e} rad \
-                 (estimated error {eu:.1e} m {ew:.1e} rad)"
-            );
-        }
     }
 }
 

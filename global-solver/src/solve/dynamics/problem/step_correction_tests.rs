@@ -125,14 +125,10 @@ fn step_correction_saves_iterations_and_ends_at_the_same_state() {
     );
 }
 
-/// Chord steps (a solve with the kept factorisation after an iterate whose corrections met
-/// their tolerances but whose residual did not) save tangent evaluations and change no
-/// converged step beyond the tolerances: 150 steps (15 s, into the whipping) of the riser
-/// above, stepped side by side with and without them; every step's end positions within
-/// 1e-5 m (the displacement tolerance) of each other, and ≥ 5 % fewer tangents (324 against
-/// 348 when written).
-#[test]
-fn chord_steps_save_tangents_and_keep_the_steps() {
+/// The riser above stepped `steps` times side by side with and without chord steps and
+/// probes ([`Observed::chord_steps`]): the largest distance between the two runs' end
+/// positions over the steps (m), and the tangent evaluations of each run.
+fn side_by_side(steps: usize) -> (f64, [usize; 2]) {
     let a = analysis(200);
     let statics = crate::solve::statics::run_statics(&a, |_| {});
     assert!(statics.converged(), "statics: {:?}", statics.failure);
@@ -151,7 +147,7 @@ fn chord_steps_save_tangents_and_keep_the_steps() {
     let mut configs = [config.clone(), config.clone()];
     let mut tangents = [0, 0];
     let mut largest_gap: f64 = 0.0;
-    for step in 1..=150 {
+    for step in 1..=steps {
         for (k, p) in problems.iter_mut().enumerate() {
             p.begin_step(&states[k], d.time_step_s, &mut configs[k]);
             let mut system = Observed::new(p);
@@ -169,10 +165,39 @@ fn chord_steps_save_tangents_and_keep_the_steps() {
             .fold(0.0, f64::max);
         largest_gap = largest_gap.max(gap);
     }
+    (largest_gap, tangents)
+}
+
+/// Chord steps (a solve with the kept factorisation after an iterate evaluated without its
+/// tangent that did not end the iterations) and probes save tangent evaluations and change
+/// no converged step beyond the tolerances: 150 steps (15 s, into the whipping) of the
+/// riser above, stepped side by side with and without them; every step's end positions
+/// within 1e-5 m (the displacement tolerance) of each other, and ≥ 5 % fewer tangents (324
+/// against 348 when written, chord steps alone).
+#[test]
+fn chord_steps_save_tangents_and_keep_the_steps() {
+    let (largest_gap, tangents) = side_by_side(150);
     assert!(largest_gap <= 1e-5, "steps apart by {largest_gap:e} m");
     assert!(
         (tangents[0] as f64) < 0.95 * tangents[1] as f64,
         "tangent evaluations with chord steps {} without {}",
+        tangents[0],
+        tangents[1]
+    );
+}
+
+/// Probes ([`crate::solve::statics::newton`]): in the ramp (the first 10 s) a calm step's
+/// first correction (≈ 2e-4 m, 20× the displacement tolerance) lands within the tolerances,
+/// which the simplified Newton correction tells without a second tangent: with probes and
+/// chord steps ≤ 0.85 of the tangents without (163 against 212 when written; chord steps
+/// alone save 7 %, the test above), every step within 1e-5 m of the run without.
+#[test]
+fn probes_take_one_tangent_per_calm_step() {
+    let (largest_gap, tangents) = side_by_side(100);
+    assert!(largest_gap <= 1e-5, "steps apart by {largest_gap:e} m");
+    assert!(
+        (tangents[0] as f64) <= 0.85 * tangents[1] as f64,
+        "tangent evaluations with probes {} without {}",
         tangents[0],
         tangents[1]
     );

@@ -52,6 +52,44 @@ pub(super) fn corrections_within_tolerance(
     du <= settings.displacement_tolerance_m && dw <= settings.rotation_tolerance_rad
 }
 
+/// How far above its tolerances a correction may be for the iterate it reaches to be
+/// probed ([`worth_probing`]).
+pub(super) const PROBE_FACTOR: f64 = 100.0;
+
+/// Whether the iterate reached by a full correction of largest components `(du, dw)` (m,
+/// rad; above the tolerances) is worth **probing**, i.e. evaluating without its tangent
+/// first and judging it by [`simplified_error_estimate`]: within [`PROBE_FACTOR`] of the
+/// tolerances a Newton iteration in its quadratic phase (next correction ≈ C·|δ|²) usually
+/// lands within them. (Measured on the touchdown and bench risers, BENCHMARKS.md session
+/// 11: at 300× and 1 000× the probes of the whipping touchdown steps fail more often than
+/// they pay.)
+pub(super) fn worth_probing((du, dw): (f64, f64), settings: &NewtonSettings) -> bool {
+    du <= PROBE_FACTOR * settings.displacement_tolerance_m
+        && dw <= PROBE_FACTOR * settings.rotation_tolerance_rad
+}
+
+/// The estimated error `(m, rad)` of the iterate xₖ₊₁ = xₖ + δₖ from its **simplified
+/// Newton correction** δ̄ = −Kₖ⁻¹·r(xₖ₊₁) (the last factorised tangent, no new one): with
+/// the contraction Θ̄ = |δ̄|/|δₖ| < ½ of each part, ‖xₖ₊₁ − x*‖ ≤ |δ̄|/(1 − Θ̄) (the error
+/// estimate of Deuflhard's NLEQ-ERR, Deuflhard 2004, *Newton Methods for Nonlinear
+/// Problems*, §2.1.2: the simplified correction stands for the next Newton correction,
+/// from which it differs by O(|δₖ|)). `None` when a part does not contract that fast (the
+/// simplified correction is then no estimate). `simplified` and `last` are the largest
+/// components (m, rad) of δ̄ and δₖ.
+pub(super) fn simplified_error_estimate(
+    simplified: (f64, f64),
+    last: (f64, f64),
+) -> Option<(f64, f64)> {
+    let part = |d: f64, p: f64| -> Option<f64> {
+        if d == 0.0 {
+            return Some(0.0);
+        }
+        let theta = d / p;
+        (p > 0.0 && theta < CONTRACTION_FOR_ESTIMATE).then(|| d / (1.0 - theta))
+    };
+    Some((part(simplified.0, last.0)?, part(simplified.1, last.1)?))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -77,5 +115,41 @@ mod tests {
             let (e, _) = error_estimate((d, 0.0), Some((p, 0.0)));
             assert!(e <= d && e >= 0.0, "{d} {p} {e}");
         }
+    }
+
+    /// The simplified-correction estimate: |δ̄|/(1 − Θ̄) per part when Θ̄ = |δ̄|/|δ| < ½
+    /// (never below |δ̄|, at most 2|δ̄|), 0 for a zero part, no estimate when a part does
+    /// not contract that fast or moves where the last correction did not.
+    #[test]
+    fn simplified_error_estimate_is_the_contraction_bound_or_none() {
+        let (u, w) = simplified_error_estimate((3.6e-8, 9.3e-9), (2.1e-4, 3.4e-5)).unwrap();
+        assert!((u - 3.6e-8 / (1.0 - 3.6e-8 / 2.1e-4)).abs() <= 1e-22, "{u}");
+        assert!((w - 9.3e-9 / (1.0 - 9.3e-9 / 3.4e-5)).abs() <= 1e-22, "{w}");
+        assert_eq!(
+            simplified_error_estimate((0.0, 0.0), (1e-4, 0.0)),
+            Some((0.0, 0.0))
+        );
+        assert_eq!(simplified_error_estimate((6e-5, 1e-9), (1e-4, 1e-5)), None);
+        assert_eq!(simplified_error_estimate((1e-9, 1e-9), (1e-4, 0.0)), None);
+        let mut x = 0.61_f64;
+        for _ in 0..1000 {
+            x = (x * 3.7).fract();
+            let (d, p) = (x * 1e-4, (x * 7.3).fract() * 1e-3);
+            if let Some((e, _)) = simplified_error_estimate((d, 0.0), (p, 0.0)) {
+                assert!(e >= d && e <= 2.0 * d, "{d} {p} {e}");
+            } else {
+                assert!(d >= 0.5 * p, "{d} {p}");
+            }
+        }
+    }
+
+    /// Probing: within 100× the tolerances, both parts.
+    #[test]
+    fn an_iterate_is_probed_within_a_hundred_times_the_tolerances() {
+        let s = crate::input::SolverSettings::default().time_step();
+        assert!(worth_probing((2e-4, 4e-5), &s));
+        assert!(worth_probing((1e-3, 1e-3), &s));
+        assert!(!worth_probing((1.1e-3, 1e-5), &s));
+        assert!(!worth_probing((1e-5, 2e-3), &s));
     }
 }
