@@ -5,7 +5,7 @@
 //! scheme to the same [`Assembly`] and reuse this driver.
 //!
 //! Convergence needs both: every out-of-balance force component below its tolerance
-//! ([`Criteria`]: by default `relative_tolerance × load scale`, with an absolute override
+//! ([`measure::tolerances`]: by default `relative_tolerance × load scale`, with an absolute override
 //! `force_tolerance_n + relative_tolerance × force scale`; likewise for moments), and the last
 //! correction's largest translation ≤ `displacement_tolerance_m` and rotation ≤
 //! `rotation_tolerance_rad`. A residual that cannot get below the tolerance because it sits
@@ -224,12 +224,12 @@ impl NewtonFailure {
 /// an iterate evaluated without its tangent that did not end the iterations: one whose
 /// corrections met their tolerances but whose residual was not yet within tolerance, or a
 /// probed one whose simplified correction contracts fast enough; and again after a chord
-/// step whose contraction promises the tolerance within [`CHORD_STEPS_AHEAD`]. That iterate's tangent
-/// differs from `K₀` by O(|δ|) of the small last correction, so the chord step (one step of
-/// modified Newton) contracts its residual by O(|δ|) too, for a solve with the kept factors
-/// instead of a tangent evaluation and a factorisation. Its iterate is tested as any other
-/// (with its tangent computed if it does not end the iterations), and undone if it does
-/// not reduce the residual.
+/// step whose contraction promises the tolerance within [`probe::CHORD_STEPS_AHEAD`] more.
+/// That iterate's tangent differs from `K₀` by O(|δ|) of the small last correction, so the
+/// chord step (one step of modified Newton) contracts its residual by O(|δ|) too, for a
+/// solve with the kept factors instead of a tangent evaluation and a factorisation. Its
+/// iterate is tested as any other (with its tangent computed if it does not end the
+/// iterations), and undone if it does not reduce the residual.
 fn chord_correction<S: NewtonSystem>(
     system: &mut S,
     work: &Assembly,

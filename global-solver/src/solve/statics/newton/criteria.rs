@@ -8,7 +8,7 @@ use super::{NewtonSettings, Want};
 /// iterate ends the iterations if its residual is within tolerance (its tangent would never
 /// be used); else the residual and the tangent. (A line search that shortens the step
 /// evaluates its final iterate in full; a residual-only iterate that does not converge is
-/// completed with its tangent, [`solve`].)
+/// completed with its tangent, [`super::solve`].)
 pub(super) fn trial_want(error: (f64, f64), settings: &NewtonSettings) -> Want {
     if corrections_within_tolerance(error, settings) {
         Want::Residual

@@ -12,13 +12,14 @@ pub(super) struct Iterate {
     pub(super) residual: (f64, f64),
     pub(super) tolerance: (f64, f64),
     pub(super) correction: (f64, f64),
-    /// The estimated error of the iterate ([`error_estimate`]), m and rad.
+    /// The estimated error of the iterate ([`super::criteria::error_estimate`], or a
+    /// probe's [`super::criteria::simplified_error_estimate`]), m and rad.
     pub(super) error: (f64, f64),
 }
 
 impl Iterate {
     /// Corrections and out-of-balance within their tolerances: the first criterion of
-    /// [`termination`].
+    /// [`super::termination`].
     pub(super) fn within_tolerance(&self, settings: &NewtonSettings) -> bool {
         corrections_within_tolerance(self.error, settings) && self.residual_within_tolerance()
     }
