@@ -75,19 +75,22 @@ pub(super) fn worth_probing((du, dw): (f64, f64), settings: &NewtonSettings) -> 
 /// Problems*, §2.1.2: the simplified correction stands for the next Newton correction,
 /// from which it differs by O(|δₖ|)). `None` when a part does not contract that fast (the
 /// simplified correction is then no estimate). `simplified` and `last` are the largest
-/// components (m, rad) of δ̄ and δₖ.
+/// components (m, rad) of δ̄ and δₖ. Returns the estimate and the larger contraction Θ̄ of
+/// the two parts (0 for a zero part).
 pub(super) fn simplified_error_estimate(
     simplified: (f64, f64),
     last: (f64, f64),
-) -> Option<(f64, f64)> {
-    let part = |d: f64, p: f64| -> Option<f64> {
+) -> Option<((f64, f64), f64)> {
+    let part = |d: f64, p: f64| -> Option<(f64, f64)> {
         if d == 0.0 {
-            return Some(0.0);
+            return Some((0.0, 0.0));
         }
         let theta = d / p;
-        (p > 0.0 && theta < CONTRACTION_FOR_ESTIMATE).then(|| d / (1.0 - theta))
+        (p > 0.0 && theta < CONTRACTION_FOR_ESTIMATE).then(|| (d / (1.0 - theta), theta))
     };
-    Some((part(simplified.0, last.0)?, part(simplified.1, last.1)?))
+    let (u, theta_u) = part(simplified.0, last.0)?;
+    let (w, theta_w) = part(simplified.1, last.1)?;
+    Some(((u, w), theta_u.max(theta_w)))
 }
 
 #[cfg(test)]
@@ -122,12 +125,14 @@ mod tests {
     /// not contract that fast or moves where the last correction did not.
     #[test]
     fn simplified_error_estimate_is_the_contraction_bound_or_none() {
-        let (u, w) = simplified_error_estimate((3.6e-8, 9.3e-9), (2.1e-4, 3.4e-5)).unwrap();
+        let ((u, w), theta) =
+            simplified_error_estimate((3.6e-8, 9.3e-9), (2.1e-4, 3.4e-5)).unwrap();
+        assert_eq!(theta, (3.6e-8 / 2.1e-4_f64).max(9.3e-9 / 3.4e-5));
         assert!((u - 3.6e-8 / (1.0 - 3.6e-8 / 2.1e-4)).abs() <= 1e-22, "{u}");
         assert!((w - 9.3e-9 / (1.0 - 9.3e-9 / 3.4e-5)).abs() <= 1e-22, "{w}");
         assert_eq!(
             simplified_error_estimate((0.0, 0.0), (1e-4, 0.0)),
-            Some((0.0, 0.0))
+            Some(((0.0, 0.0), 0.0))
         );
         assert_eq!(simplified_error_estimate((6e-5, 1e-9), (1e-4, 1e-5)), None);
         assert_eq!(simplified_error_estimate((1e-9, 1e-9), (1e-4, 0.0)), None);
@@ -135,7 +140,7 @@ mod tests {
         for _ in 0..1000 {
             x = (x * 3.7).fract();
             let (d, p) = (x * 1e-4, (x * 7.3).fract() * 1e-3);
-            if let Some((e, _)) = simplified_error_estimate((d, 0.0), (p, 0.0)) {
+            if let Some(((e, _), _)) = simplified_error_estimate((d, 0.0), (p, 0.0)) {
                 assert!(e >= d && e <= 2.0 * d, "{d} {p} {e}");
             } else {
                 assert!(d >= 0.5 * p, "{d} {p}");

@@ -1,6 +1,6 @@
 //! What one Newton iteration reached, and the tests read off it alone.
 
-use super::criteria::corrections_within_tolerance;
+use super::criteria::{corrections_within_tolerance, CONTRACTION_FOR_ESTIMATE};
 use super::probe::CHORD_STEPS_AHEAD;
 use crate::input::NewtonSettings;
 
@@ -24,12 +24,13 @@ impl Iterate {
         corrections_within_tolerance(self.error, settings) && self.residual_within_tolerance()
     }
 
-    /// Whether chord steps contracting the residual by `rho` per step (< ½) bring its largest
+    /// Whether chord steps contracting the residual by `rho` per step (below
+    /// [`CONTRACTION_FOR_ESTIMATE`], ½) bring its largest
     /// out-of-balance within tolerance in [`CHORD_STEPS_AHEAD`] steps.
     pub(super) fn chord_steps_pay(&self, rho: f64) -> bool {
         let ((fr, mr), (tf, tm)) = (self.residual, self.tolerance);
         let excess = (fr / tf).max(mr / tm);
-        rho < 0.5 && excess * rho.powi(CHORD_STEPS_AHEAD) <= 1.0
+        rho < CONTRACTION_FOR_ESTIMATE && excess * rho.powi(CHORD_STEPS_AHEAD) <= 1.0
     }
 
     /// The largest out-of-balance force and moment within their tolerances.

@@ -68,7 +68,7 @@ pub(super) fn judge_probe(
     simplified: (f64, f64),
     settings: &NewtonSettings,
 ) -> Probe {
-    let Some(error) = simplified_error_estimate(simplified, it.correction) else {
+    let Some((error, theta)) = simplified_error_estimate(simplified, it.correction) else {
         return Probe::Tangent;
     };
     it.error = error;
@@ -81,8 +81,6 @@ pub(super) fn judge_probe(
         error.0,
         error.1
     );
-    let ratio = |d: f64, p: f64| if d == 0.0 { 0.0 } else { d / p };
-    let theta = ratio(simplified.0, it.correction.0).max(ratio(simplified.1, it.correction.1));
     if it.within_tolerance(settings) {
         Probe::Converged
     } else if it.chord_steps_pay(theta) {
