@@ -25,8 +25,8 @@ impl Iterate {
     }
 
     /// Whether chord steps contracting the residual by `rho` per step (below
-    /// [`CONTRACTION_FOR_ESTIMATE`], ½) bring its largest
-    /// out-of-balance within tolerance in [`CHORD_STEPS_AHEAD`] steps.
+    /// [`CONTRACTION_FOR_ESTIMATE`], ½) bring its largest out-of-balance within tolerance in
+    /// [`CHORD_STEPS_AHEAD`] steps.
     pub(super) fn chord_steps_pay(&self, rho: f64) -> bool {
         let ((fr, mr), (tf, tm)) = (self.residual, self.tolerance);
         let excess = (fr / tf).max(mr / tm);
