@@ -6,7 +6,7 @@
 //! Conventions: a spatial (global) spin δw updates a rotation multiplicatively,
 //! `R ← exp(δŵ)·R`; the rotation vector θ of `R = exp(θ̂)` is `log(R)`.
 
-use nalgebra::{Matrix3, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 /// The skew-symmetric matrix `S(a)` with `S(a)·b = a × b`.
 pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
@@ -22,7 +22,8 @@ pub fn exp_map(theta: &Vector3<f64>) -> UnitQuaternion<f64> {
 /// θ = v·2·atan2(|v|, w)/|v| for q = (w, v), w ≥ 0. For angles up to 14.3° (t = |v|/w ≤ ⅛,
 /// the rotations of an element over a time step and of a co-rotated node) atan(t)/t is
 /// summed as its alternating series to t²⁰ (truncation < t²²/23 < 1e-21; Abramowitz &
-/// Stegun 4.4.42), which costs a tenth of the library's `atan2`.
+/// Stegun 4.4.42), which costs a tenth of the library's `atan2`; the series needs only
+/// t² = |v|²/w², so that branch takes no square root.
 #[inline]
 pub fn log_map(q: &UnitQuaternion<f64>) -> Vector3<f64> {
     let (mut w, mut v) = (q.w, q.imag());
@@ -30,11 +31,13 @@ pub fn log_map(q: &UnitQuaternion<f64>) -> Vector3<f64> {
         w = -w;
         v = -v;
     }
-    let s = v.norm();
-    if s <= 0.125 * w {
-        let t = s / w;
-        v * ((2.0 / w) * atan_over_t(t * t))
+    let s2 = v.norm_squared();
+    // t ≤ ⅛ ⇔ |v|² ≤ w²/64 (w ≥ 0).
+    if s2 <= (0.125 * w) * (0.125 * w) {
+        let inv_w = 1.0 / w;
+        v * ((2.0 * inv_w) * atan_over_t(s2 * inv_w * inv_w))
     } else {
+        let s = s2.sqrt();
         v * (2.0 * s.atan2(w) / s)
     }
 }
@@ -58,16 +61,71 @@ fn atan_over_t(u: f64) -> f64 {
     C.iter().rev().fold(0.0, |acc, c| acc * u + c)
 }
 
+/// The unit quaternion of the rotation matrix `r` (orthonormal, det +1): Shepperd's
+/// method as nalgebra's `UnitQuaternion::from_rotation_matrix` does it (the largest of
+/// w, x, y, z from the trace or a diagonal entry, the other three from the off-diagonal
+/// sums and differences; Shepperd 1978, J. Guid. Control 1(3):223–224), with the three
+/// divisions by the same denominator taken as products with its reciprocal.
+#[inline(always)]
+pub(crate) fn quaternion_of_rotation(r: &Matrix3<f64>) -> UnitQuaternion<f64> {
+    let tr = r[(0, 0)] + r[(1, 1)] + r[(2, 2)];
+    let q = if tr > 0.0 {
+        let denom = (tr + 1.0).sqrt() * 2.0;
+        let inv = 1.0 / denom;
+        Quaternion::new(
+            0.25 * denom,
+            (r[(2, 1)] - r[(1, 2)]) * inv,
+            (r[(0, 2)] - r[(2, 0)]) * inv,
+            (r[(1, 0)] - r[(0, 1)]) * inv,
+        )
+    } else if r[(0, 0)] > r[(1, 1)] && r[(0, 0)] > r[(2, 2)] {
+        let denom = (1.0 + r[(0, 0)] - r[(1, 1)] - r[(2, 2)]).sqrt() * 2.0;
+        let inv = 1.0 / denom;
+        Quaternion::new(
+            (r[(2, 1)] - r[(1, 2)]) * inv,
+            0.25 * denom,
+            (r[(0, 1)] + r[(1, 0)]) * inv,
+            (r[(0, 2)] + r[(2, 0)]) * inv,
+        )
+    } else if r[(1, 1)] > r[(2, 2)] {
+        let denom = (1.0 + r[(1, 1)] - r[(0, 0)] - r[(2, 2)]).sqrt() * 2.0;
+        let inv = 1.0 / denom;
+        Quaternion::new(
+            (r[(0, 2)] - r[(2, 0)]) * inv,
+            (r[(0, 1)] + r[(1, 0)]) * inv,
+            0.25 * denom,
+            (r[(1, 2)] + r[(2, 1)]) * inv,
+        )
+    } else {
+        let denom = (1.0 + r[(2, 2)] - r[(0, 0)] - r[(1, 1)]).sqrt() * 2.0;
+        let inv = 1.0 / denom;
+        Quaternion::new(
+            (r[(1, 0)] - r[(0, 1)]) * inv,
+            (r[(0, 2)] + r[(2, 0)]) * inv,
+            (r[(1, 2)] + r[(2, 1)]) * inv,
+            0.25 * denom,
+        )
+    };
+    UnitQuaternion::new_unchecked(q)
+}
+
+/// `v/|v|` with one division (nalgebra's `normalize` divides each component).
+#[inline(always)]
+pub(crate) fn unit(v: &Vector3<f64>) -> Vector3<f64> {
+    v * (1.0 / v.norm())
+}
+
 /// Coefficients of the inverse tangent operator for a rotation vector of angle φ:
 /// `a = (φ/2)/tan(φ/2)`, `b = (1 − a)/φ²`, and `a'/φ`, `b'/φ` (series for small φ).
 fn tangent_coefficients(phi: f64) -> (f64, f64, f64, f64) {
     if phi < 2e-2 {
         let p2 = phi * phi;
         let p4 = p2 * p2;
-        let a = 1.0 - p2 / 12.0 - p4 / 720.0 - p4 * p2 / 30240.0;
-        let b = 1.0 / 12.0 + p2 / 720.0 + p4 / 30240.0;
-        let da = -1.0 / 6.0 - p2 / 180.0 - p4 / 5040.0;
-        let db = 1.0 / 360.0 + p2 / 7560.0;
+        // (Products with the reciprocals, folded at compile time: no division.)
+        let a = 1.0 - p2 * (1.0 / 12.0) - p4 * (1.0 / 720.0) - p4 * p2 * (1.0 / 30240.0);
+        let b = 1.0 / 12.0 + p2 * (1.0 / 720.0) + p4 * (1.0 / 30240.0);
+        let da = -1.0 / 6.0 - p2 * (1.0 / 180.0) - p4 * (1.0 / 5040.0);
+        let db = 1.0 / 360.0 + p2 * (1.0 / 7560.0);
         (a, b, da, db)
     } else {
         let half = 0.5 * phi;
@@ -148,6 +206,27 @@ mod tests {
             (above - below).abs() <= 1e-11 * switch + 8.0 * f64::EPSILON,
             "{below} {above}"
         );
+    }
+
+    /// The frame quaternion against nalgebra's `from_rotation_matrix` on rotations that
+    /// take each of Shepperd's four branches: the same rotation to round-off.
+    #[test]
+    fn quaternion_of_rotation_matches_nalgebra_in_every_branch() {
+        for t in [
+            Vector3::new(0.3, -0.2, 0.1),
+            Vector3::new(3.0, 0.1, -0.2),
+            Vector3::new(0.1, 3.0, 0.2),
+            Vector3::new(-0.2, 0.1, 3.0),
+            Vector3::new(1.7, -1.9, 1.2),
+        ] {
+            let r = exp_map(&t).to_rotation_matrix();
+            let reference = UnitQuaternion::from_rotation_matrix(&r);
+            let got = quaternion_of_rotation(r.matrix());
+            assert!(
+                (got.coords - reference.coords).norm() < 4.0 * f64::EPSILON,
+                "{t:?}: {got:?} against {reference:?}"
+            );
+        }
     }
 
     #[test]

@@ -23,10 +23,10 @@
 use super::local::{local_response_into, LocalProperties, LocalResponse};
 use super::spin_map::SpinMap;
 use crate::fem::evaluation::Want;
-use crate::fem::rotation::{inverse_tangent, log_map};
+use crate::fem::rotation::{inverse_tangent, log_map, quaternion_of_rotation, unit};
 use crate::fem::section_law::SectionState;
 use crate::fem::state::GAUSS_POINTS;
-use nalgebra::{Matrix3, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3};
+use nalgebra::{Matrix3, SMatrix, SVector, UnitQuaternion, Vector3};
 
 pub type Vector12 = SVector<f64, 12>;
 pub type Matrix12 = SMatrix<f64, 12, 12>;
@@ -84,7 +84,7 @@ struct ChordFrame {
 fn chord_frame(n: &ElementNodes) -> ChordFrame {
     let d = n.x2 - n.x1;
     let ln = d.norm();
-    let r1 = d / ln;
+    let r1 = d * (1.0 / ln);
     let rg1 = n.triad1.to_rotation_matrix().into_inner();
     let rg2 = n.triad2.to_rotation_matrix().into_inner();
     let q1 = rg1.column(1).into_owned();
@@ -92,7 +92,7 @@ fn chord_frame(n: &ElementNodes) -> ChordFrame {
     let p1 = rg1.column(2).into_owned();
     let p2 = rg2.column(2).into_owned();
     let q = (q1 + q2 + p1.cross(&r1) + p2.cross(&r1)) * 0.5;
-    let r3 = r1.cross(&q).normalize();
+    let r3 = unit(&r1.cross(&q));
     let r2 = r3.cross(&r1);
     let rr = Matrix3::from_columns(&[r1, r2, r3]);
     ChordFrame {
@@ -112,7 +112,7 @@ fn kinematics(n: &ElementNodes) -> Kinematics {
         axes: [q1, q2, p1, p2],
     } = chord_frame(n);
     let rt = rr.transpose();
-    let qr = UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(rr));
+    let qr = quaternion_of_rotation(&rr);
     let theta1 = log_map(&(qr.inverse() * n.triad1));
     let theta2 = log_map(&(qr.inverse() * n.triad2));
     Kinematics {
@@ -143,7 +143,7 @@ fn twist_coefficients(
     pa: &Vector3<f64>,
     pb: &Vector3<f64>,
 ) -> TwistCoefficients {
-    let h = 0.5 / q[1];
+    let h = 0.5 * (1.0 / q[1]);
     let spin = |qi: &Vector3<f64>, pi: &Vector3<f64>| [(qi[1] + pi[2]) * h, -qi[0] * h, -pi[0] * h];
     TwistCoefficients {
         spin: [spin(qa, pa), spin(qb, pb)],
@@ -323,13 +323,15 @@ impl CorotatedFrame {
         let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
         // Twist spin of the frame (r₃ ⟂ q): ω₁ = η·ω₂ + (r₃·δq)/q₂ with η = q₁/q₂, and
         // r₃·δq = ½Σᵢ[ωᵢₓ(qᵢ_y + pᵢ_z) − ωᵢ_y·qᵢₓ − ωᵢ_z·pᵢₓ] + ½(p₁ₓ + p₂ₓ)·(δu₂ − δu₁)_y/lₙ.
-        let eta = q[0] / q[1];
+        // (The reciprocals of q₂ and lₙ taken once, here and in the tangent's terms.)
+        let eta = q[0] * (1.0 / q[1]);
         let c = twist_coefficients(&kin.q, &qa, &qb, &pa, &pb);
+        let inv_ln = 1.0 / ln;
         SpinMap {
-            g01: -c.translation / ln,
-            g21: -1.0 / ln,
-            g02: eta / ln,
-            g12: 1.0 / ln,
+            g01: -c.translation * inv_ln,
+            g21: -inv_ln,
+            g02: eta * inv_ln,
+            g12: inv_ln,
             spin: c.spin,
         }
     }

@@ -296,7 +296,7 @@ pub(crate) fn element_load_into<F: ChordFluid + ?Sized>(
             let Some(wet) = wet_part(fluid, x1, x2) else {
                 return;
             };
-            let t = d / length;
+            let t = d * (1.0 / length);
             let projector = ChordProjector::new(section, &t);
             let p = projector.normal_projector;
             let [xi0, xi1] = wet.xi;
@@ -411,7 +411,7 @@ fn add_position_derivative(
 ) {
     let (r, w, wg, n, fl, pl) = (g.r, g.w, g.wg, g.n, g.fluid, g.load);
     let f = pl.force_n_per_m;
-    let d_t = pl.d_force_d_tangent * c.p / c.length;
+    let d_t = pl.d_force_d_tangent * c.p * (1.0 / c.length);
     for b in 0..2 {
         let dxi_g = (1.0 - r) * wet.d_xi_d_x[0][b] + r * wet.d_xi_d_x[1][b];
         let dw =
@@ -443,7 +443,7 @@ fn add_position_derivative_whole_chord(
 ) {
     let (w, wg, n, fl, pl) = (g.w, g.wg, g.n, g.fluid, g.load);
     let f = pl.force_n_per_m;
-    let d_t = pl.d_force_d_tangent * c.p / c.length;
+    let d_t = pl.d_force_d_tangent * c.p * (1.0 / c.length);
     // A uniform fluid (still water, a uniform current, the cached waves) has no gradients:
     // their terms are exact zeros and are left out (the same numbers); a source without
     // gradients anywhere is not even tested.

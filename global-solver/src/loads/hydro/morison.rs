@@ -203,7 +203,7 @@ pub(crate) fn point_load(
     let mf = section.fluid_inertia_per_m;
     // ∂(|u_n|·u_n)/∂u_n = |u_n|·I + u_n·u_nᵀ/|u_n| (→ 0 as u_n → 0).
     let j_n = if un > 0.0 {
-        cn * scaled_identity_plus(un, &(u_n * u_n.transpose() / un))
+        cn * scaled_identity_plus(un, &(u_n * (u_n.transpose() * (1.0 / un))))
     } else {
         Matrix3::zeros()
     };
@@ -276,7 +276,8 @@ mod tests {
     use super::*;
 
     /// [`point_load`] as it was before its projectors were formed once per element and its
-    /// `c·I` sums entry by entry: the reference of the bit-for-bit test.
+    /// `c·I` sums entry by entry (its u_n·u_nᵀ/|u_n| formed with 1/|u_n| as
+    /// [`point_load`] now forms it): the reference of the bit-for-bit test.
     fn point_load_reference(
         section: &MorisonSection,
         t: &Vector3<f64>,
@@ -293,7 +294,7 @@ mod tests {
             section.fluid_inertia_per_m,
         );
         let j_n = if un > 0.0 {
-            cn * (un * Matrix3::identity() + u_n * u_n.transpose() / un)
+            cn * (un * Matrix3::identity() + u_n * (u_n.transpose() * (1.0 / un)))
         } else {
             Matrix3::zeros()
         };

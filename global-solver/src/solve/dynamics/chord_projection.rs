@@ -27,8 +27,15 @@
 
 use nalgebra::Vector3;
 
-/// Gauss–Newton iterations of the correction (each one tridiagonal solve).
+/// Gauss–Newton iterations of the correction (each one tridiagonal solve), at most.
 const ITERATIONS: usize = 3;
+
+/// The iterations stop once no node moved by more than this fraction of the shortest
+/// chord's target length in the last one: Gauss–Newton on the chord lengths converges
+/// quadratically (the next movement ≈ δ²/l ≤ 1e-14·l, below the round-off of the
+/// positions), so a further iteration would change nothing that matters. In the dynamics
+/// runs it saves the third iteration of most corrections (BENCHMARKS.md, session 12).
+const SETTLED_MOVEMENT_PER_LENGTH: f64 = 1e-7;
 
 /// The chain and its weights for [`project`].
 pub(crate) struct Chords<'x> {
@@ -47,6 +54,8 @@ pub(crate) struct Chords<'x> {
 #[derive(Debug, Clone, Default)]
 pub(crate) struct ProjectionScratch {
     predicted: Vec<Vector3<f64>>,
+    /// The positions of the previous iteration.
+    last: Vec<Vector3<f64>>,
     unit: Vec<Vector3<f64>>,
     diag: Vec<f64>,
     upper: Vec<f64>,
@@ -66,11 +75,14 @@ pub(crate) fn project(
             let n = chords.elements.len();
             let ProjectionScratch {
                 predicted,
+                last,
                 unit,
                 diag,
                 upper,
                 rhs,
             } = scratch;
+            let shortest_m = chords.target_m.iter().fold(f64::INFINITY, |m, &l| m.min(l));
+            let settled_m = SETTLED_MOVEMENT_PER_LENGTH * shortest_m;
             predicted.clear();
             predicted.extend_from_slice(positions);
             unit.resize(n, Vector3::zeros());
@@ -83,7 +95,11 @@ pub(crate) fn project(
                 for (e, &[a, b]) in chords.elements.iter().enumerate() {
                     let d = positions[b] - positions[a];
                     let l = d.norm();
-                    unit[e] = if l > 0.0 { d / l } else { Vector3::zeros() };
+                    unit[e] = if l > 0.0 {
+                        d * (1.0 / l)
+                    } else {
+                        Vector3::zeros()
+                    };
                     let moved = (positions[b] - predicted[b]) - (positions[a] - predicted[a]);
                     rhs[e] = l - chords.target_m[e] - unit[e].dot(&moved);
                     let (wa, wb) = (chords.inverse_mass[a], chords.inverse_mass[b]);
@@ -98,11 +114,20 @@ pub(crate) fn project(
                     };
                 }
                 solve_tridiagonal(diag, upper, rhs);
+                last.clear();
+                last.extend_from_slice(positions);
                 positions.copy_from_slice(predicted);
                 for (e, &[a, b]) in chords.elements.iter().enumerate() {
                     let f = unit[e] * rhs[e];
                     positions[a] += f * chords.inverse_mass[a];
                     positions[b] -= f * chords.inverse_mass[b];
+                }
+                let settled = positions
+                    .iter()
+                    .zip(last.iter())
+                    .all(|(x, x0)| (x - x0).norm_squared() <= settled_m * settled_m);
+                if settled {
+                    break;
                 }
             }
         },
@@ -135,19 +160,20 @@ pub(crate) fn linearised_lengths(
 
 /// Solve the symmetric tridiagonal system (diagonal `diag`, off-diagonal `upper[i]` at
 /// (i, i+1) and (i+1, i)) in place: `rhs` becomes the solution, `upper` is overwritten
-/// (Thomas algorithm, stable for the positive definite G·W·Gᵀ + K⁻¹).
+/// (Thomas algorithm, stable for the positive definite G·W·Gᵀ + K⁻¹; one division per row,
+/// the pivot's reciprocal).
 fn solve_tridiagonal(diag: &[f64], upper: &mut [f64], rhs: &mut [f64]) {
     let n = diag.len();
     if n == 0 {
         return;
     }
-    let mut pivot = diag[0];
-    rhs[0] /= pivot;
+    let mut inverse_pivot = 1.0 / diag[0];
+    rhs[0] *= inverse_pivot;
     for i in 1..n {
         let lower = upper[i - 1];
-        upper[i - 1] = lower / pivot;
-        pivot = diag[i] - lower * upper[i - 1];
-        rhs[i] = (rhs[i] - lower * rhs[i - 1]) / pivot;
+        upper[i - 1] = lower * inverse_pivot;
+        inverse_pivot = 1.0 / (diag[i] - lower * upper[i - 1]);
+        rhs[i] = (rhs[i] - lower * rhs[i - 1]) * inverse_pivot;
     }
     for i in (0..n - 1).rev() {
         rhs[i] -= upper[i] * rhs[i + 1];

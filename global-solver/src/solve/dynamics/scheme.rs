@@ -78,10 +78,14 @@ impl Scheme {
 }
 
 impl Coefficients {
-    /// a_{n+1} from the increment Δq and the start-of-step velocity and acceleration.
+    /// a_{n+1} from the increment Δq and the start-of-step velocity and acceleration
+    /// (the factors 1/(β·Δt²) and 1/(β·Δt) as products: a loop over the DOFs of one step
+    /// takes their divisions once).
     #[inline]
     pub fn acceleration(&self, dt: f64, dq: f64, v_n: f64, a_n: f64) -> f64 {
-        dq / (self.beta * dt * dt) - v_n / (self.beta * dt) - (0.5 / self.beta - 1.0) * a_n
+        dq * (1.0 / (self.beta * dt * dt))
+            - v_n * (1.0 / (self.beta * dt))
+            - (0.5 / self.beta - 1.0) * a_n
     }
 
     /// v_{n+1} from the increment Δq and the start-of-step velocity and acceleration.

@@ -3,7 +3,9 @@
 //! once, and the block products `S −= L·X`, `y −= L·v`. The column and row loops run over
 //! compile-time indices (`for_each_index!`) so that they unroll without bounds checks;
 //! every entry is computed by the same operations in the same order as the plain loops
-//! (issue 18: ≈ 35 % fewer instructions per block row, factors bit-identical).
+//! (issue 18: ≈ 35 % fewer instructions per block row, factors bit-identical), except that
+//! the pivots' reciprocals are taken once (session 12: the multipliers `l = s_ik·(1/u_kk)`
+//! and the solves' `x_i·(1/u_ii)` round as products).
 
 use super::line_matrix::BLOCK_PIVOT_RELATIVE;
 
@@ -14,11 +16,16 @@ pub(super) type M6 = [[f64; B]; B];
 pub(super) type V6 = [f64; B];
 pub(super) const ZERO: M6 = [[0.0; B]; B];
 
-/// A 6×6 LU factorisation with partial pivoting (P·S = L·U, unit L stored below U).
+/// A 6×6 LU factorisation with partial pivoting (P·S = L·U, unit L stored below U), with
+/// the reciprocals of U's diagonal: the elimination and the solves multiply by them instead
+/// of dividing by the pivots (one division per pivot, none per solve; a division's latency
+/// sat on the back substitution's critical path, BENCHMARKS.md session 12).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Lu6 {
     pub(super) lu: M6,
     pub(super) perm: [usize; B],
+    /// `1/u_ii`.
+    pub(super) inverse_pivot: V6,
 }
 
 /// Calls `$f::<0>` … `$f::<5>` in order with the given arguments (the column or row index
@@ -39,7 +46,13 @@ macro_rules! for_each_index {
 /// above `tiny` or not finite.
 #[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
 #[inline(always)]
-fn eliminate<const K: usize>(s: &mut M6, perm: &mut [usize; B], tiny: f64, ok: &mut bool) {
+fn eliminate<const K: usize>(
+    s: &mut M6,
+    perm: &mut [usize; B],
+    inverse_pivot: &mut V6,
+    tiny: f64,
+    ok: &mut bool,
+) {
     if !*ok {
         return;
     }
@@ -61,8 +74,10 @@ fn eliminate<const K: usize>(s: &mut M6, perm: &mut [usize; B], tiny: f64, ok: &
         perm.swap(p, K);
     }
     let pivot_row = s[K];
+    let inverse = 1.0 / pivot_row[K];
+    inverse_pivot[K] = inverse;
     for row in s[K + 1..].iter_mut() {
-        let l = row[K] / pivot_row[K];
+        let l = row[K] * inverse;
         row[K] = l;
         if l != 0.0 {
             for j in K + 1..B {
@@ -89,7 +104,7 @@ fn forward_row<const I: usize>(lu: &M6, perm: &[usize; B], c: &M6, x: &mut M6) {
 /// Row `5 − J` of the back substitution `U·X = Y`, all six columns.
 #[allow(clippy::needless_range_loop)] // fixed index ranges: the loops unroll
 #[inline(always)]
-fn backward_row<const J: usize>(lu: &M6, x: &mut M6) {
+fn backward_row<const J: usize>(lu: &M6, inverse_pivot: &V6, x: &mut M6) {
     let i = B - 1 - J;
     let mut row = x[i];
     for j in i + 1..B {
@@ -98,7 +113,7 @@ fn backward_row<const J: usize>(lu: &M6, x: &mut M6) {
             row[k] -= u * x[j][k];
         }
     }
-    let d = 1.0 / lu[i][i];
+    let d = inverse_pivot[i];
     for v in row.iter_mut() {
         *v *= d;
     }
@@ -123,7 +138,13 @@ impl Lu6 {
         let tiny = BLOCK_PIVOT_RELATIVE * scale;
         self.perm = [0, 1, 2, 3, 4, 5];
         let mut ok = true;
-        for_each_index!(eliminate(s, &mut self.perm, tiny, &mut ok));
+        for_each_index!(eliminate(
+            s,
+            &mut self.perm,
+            &mut self.inverse_pivot,
+            tiny,
+            &mut ok
+        ));
         ok
     }
 
@@ -143,7 +164,7 @@ impl Lu6 {
             for j in i + 1..B {
                 s -= self.lu[i][j] * x[j];
             }
-            x[i] = s / self.lu[i][i];
+            x[i] = s * self.inverse_pivot[i];
         }
         x
     }
@@ -152,7 +173,7 @@ impl Lu6 {
     #[inline(always)]
     pub(super) fn solve_matrix(&self, c: &M6, x: &mut M6) {
         for_each_index!(forward_row(&self.lu, &self.perm, c, x));
-        for_each_index!(backward_row(&self.lu, x));
+        for_each_index!(backward_row(&self.lu, &self.inverse_pivot, x));
     }
 }
 
@@ -191,6 +212,7 @@ impl Default for Lu6 {
         Self {
             lu: ZERO,
             perm: [0, 1, 2, 3, 4, 5],
+            inverse_pivot: [0.0; B],
         }
     }
 }

@@ -161,7 +161,7 @@ impl CorotatedFrame {
         let mut d_inv_ln = Vector9::zeros();
         d_inv_ln[0] = 1.0 / (ln * ln);
         let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
-        let eta = q[0] / q[1];
+        let eta = q[0] * (1.0 / q[1]);
         // Gradients of the local components qᵢₓ, qᵢ_y, pᵢₓ, pᵢ_z.
         let gq = [
             [grad_q(g, &qa, 0, 0), grad_q(g, &qa, 0, 1)],
@@ -172,7 +172,12 @@ impl CorotatedFrame {
             [grad_q(g, &pb, 1, 0), grad_q(g, &pb, 1, 2)],
         ];
         let c = twist_coefficients(&q, &qa, &qb, &pa, &pb);
-        let (q_y, t, s) = (q[1], c.translation, c.spin);
+        let (t, s) = (c.translation, c.spin);
+        // The divisions by q_y and lₙ as products with their reciprocals, taken once (ten
+        // divisions per column were a fifth of the element's tangent, BENCHMARKS.md
+        // session 12); a spin row's factor m_sx/q_y once for the six of them.
+        let (inv_qy, inv_ln) = (1.0 / q[1], 1.0 / ln);
+        let spin_factor = ms[0] * inv_qy;
         // Column by column (every entry in registers), each in the order of the vector
         // expressions ∇qₓ = ½(∇q₁ₓ + ∇q₂ₓ), ∇q_y = ½(∇q₁_y + ∇q₂_y + ∇p₁_z + ∇p₂_z),
         // ∇(num/q_y) = (∇num − ∇q_y·num/q_y)/q_y, and the rows of A:
@@ -188,18 +193,19 @@ impl CorotatedFrame {
             let (gp2x, gp2z) = (gp[1][0][col], gp[1][1][col]);
             let dqx = (gq1x + gq2x) * 0.5;
             let dqy = (gq1y + gq2y + gp1z + gp2z) * 0.5;
-            let d_ratio = |dnum: f64, value: f64| (dnum - dqy * value) / q_y;
-            let d_eta = d_ratio(dqx, eta);
-            let d_trans = d_ratio((gp1x + gp2x) * 0.5, t);
-            let row2 = (d_eta / ln + dil * eta) * ms[0] + dil * ms[1];
-            let row1 = (d_trans / ln + dil * t) * (-ms[0]) - dil * ms[2];
+            // (∇num − ∇q_y·num/q_y) before the factor 1/q_y.
+            let d_num = |dnum: f64, value: f64| dnum - dqy * value;
+            let d_eta = d_num(dqx, eta) * inv_qy;
+            let d_trans = d_num((gp1x + gp2x) * 0.5, t) * inv_qy;
+            let row2 = (d_eta * inv_ln + dil * eta) * ms[0] + dil * ms[1];
+            let row1 = (d_trans * inv_ln + dil * t) * (-ms[0]) - dil * ms[2];
             let spin = [
-                d_ratio((gq1y + gp1z) * 0.5, s[0][0]) * ms[0],
-                d_ratio(gq1x * -0.5, s[0][1]) * ms[0],
-                d_ratio(gp1x * -0.5, s[0][2]) * ms[0],
-                d_ratio((gq2y + gp2z) * 0.5, s[1][0]) * ms[0],
-                d_ratio(gq2x * -0.5, s[1][1]) * ms[0],
-                d_ratio(gp2x * -0.5, s[1][2]) * ms[0],
+                d_num((gq1y + gp1z) * 0.5, s[0][0]) * spin_factor,
+                d_num(gq1x * -0.5, s[0][1]) * spin_factor,
+                d_num(gp1x * -0.5, s[0][2]) * spin_factor,
+                d_num((gq2y + gp2z) * 0.5, s[1][0]) * spin_factor,
+                d_num(gq2x * -0.5, s[1][1]) * spin_factor,
+                d_num(gp2x * -0.5, s[1][2]) * spin_factor,
             ];
             k_local[(2, col)] -= row2;
             k_local[(1, col)] -= row1;

@@ -255,19 +255,19 @@ impl DynamicProblem<'_> {
                 w.v1.resize(n, 0.0);
                 w.a1.resize(n, 0.0);
                 w.theta.resize(config.node_count(), Vector3::zeros());
-                let held = &self.statics.constrained;
+                // Every DOF by Newmark's relations (no branch per DOF), then the held ones
+                // overwritten by their prescribed motion below.
                 let nodes = (w.v1.chunks_exact_mut(DOF_PER_NODE))
                     .zip(w.a1.chunks_exact_mut(DOF_PER_NODE))
                     .zip(start.velocity.chunks_exact(DOF_PER_NODE))
                     .zip(start.acceleration.chunks_exact(DOF_PER_NODE))
-                    .zip(held.chunks_exact(DOF_PER_NODE))
                     .zip(w.theta.iter_mut());
-                for (node, (((((v1, a1), vn), an), held), theta)) in nodes.enumerate() {
+                for (node, ((((v1, a1), vn), an), theta)) in nodes.enumerate() {
                     let du = config.positions[node] - start.config.positions[node];
                     *theta =
                         log_map(&(config.rotations[node] * start.config.rotations[node].inverse()));
                     let dq = [du.x, du.y, du.z, theta.x, theta.y, theta.z];
-                    for k in (0..DOF_PER_NODE).filter(|&k| !held[k]) {
+                    for k in 0..DOF_PER_NODE {
                         v1[k] = c.velocity(dt, dq[k], vn[k], an[k]);
                         a1[k] = c.acceleration(dt, dq[k], vn[k], an[k]);
                     }
