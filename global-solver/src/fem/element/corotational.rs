@@ -323,7 +323,8 @@ impl CorotatedFrame {
         let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
         // Twist spin of the frame (r₃ ⟂ q): ω₁ = η·ω₂ + (r₃·δq)/q₂ with η = q₁/q₂, and
         // r₃·δq = ½Σᵢ[ωᵢₓ(qᵢ_y + pᵢ_z) − ωᵢ_y·qᵢₓ − ωᵢ_z·pᵢₓ] + ½(p₁ₓ + p₂ₓ)·(δu₂ − δu₁)_y/lₙ.
-        // (The reciprocals of q₂ and lₙ taken once, here and in the tangent's terms.)
+        // (The reciprocals of q₂ and lₙ taken once each; the tangent's frame-spin variation
+        // reads 1/lₙ back from g₁₂.)
         let eta = q[0] * (1.0 / q[1]);
         let c = twist_coefficients(&kin.q, &qa, &qb, &pa, &pb);
         let inv_ln = 1.0 / ln;

@@ -176,7 +176,8 @@ impl CorotatedFrame {
         // The divisions by q_y and lₙ as products with their reciprocals, taken once (ten
         // divisions per column were a fifth of the element's tangent, BENCHMARKS.md
         // session 12); a spin row's factor m_sx/q_y once for the six of them.
-        let (inv_qy, inv_ln) = (1.0 / q[1], 1.0 / ln);
+        // (1/lₙ is the spin map's g₁₂.)
+        let (inv_qy, inv_ln) = (1.0 / q[1], g.g12);
         let spin_factor = ms[0] * inv_qy;
         // Column by column (every entry in registers), each in the order of the vector
         // expressions ∇qₓ = ½(∇q₁ₓ + ∇q₂ₓ), ∇q_y = ½(∇q₁_y + ∇q₂_y + ∇p₁_z + ∇p₂_z),

@@ -103,12 +103,12 @@ pub(super) fn ratio_to_floor(r: &[f64], floor: &[f64], constrained: &[bool]) -> 
 /// the tolerances `(tf, tm)` of forces and moments (infinite when the sum overflows).
 pub(super) fn scaled_norm(r: &[f64], constrained: &[bool], (tf, tm): (f64, f64)) -> f64 {
     // The tolerances' reciprocals, taken once (a division per DOF was most of this pass).
-    let (tf, tm) = (1.0 / tf.max(1e-30), 1.0 / tm.max(1e-30));
-    let t = [tf, tf, tf, tm, tm, tm];
+    let (inv_tf, inv_tm) = (1.0 / tf.max(1e-30), 1.0 / tm.max(1e-30));
+    let inverse_tolerance = [inv_tf, inv_tf, inv_tf, inv_tm, inv_tm, inv_tm];
     let mut sum = 0.0;
     // In DOF order (a sum's order matters); a held DOF adds 0 (sum ≥ 0 is unchanged).
     let mut add = |k: usize, v: f64, c: bool| {
-        let term = (v * t[k]).powi(2);
+        let term = (v * inverse_tolerance[k]).powi(2);
         sum += if c { 0.0 } else { term };
     };
     for_each_dof(r, constrained, &mut add);
