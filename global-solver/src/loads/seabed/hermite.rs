@@ -42,6 +42,9 @@ use super::hermite_tangent::{
 };
 use super::surface::{Clearance, SeabedSurface};
 use crate::fem::rotation::skew;
+use whole_plane::whole_plane_sums;
+
+mod whole_plane;
 
 /// Gauss–Legendre points on [−1, 1] and weights, 4 points (exact to degree 7).
 const GAUSS4: [(f64, f64); 4] = [
@@ -318,8 +321,9 @@ pub(crate) fn certainly_clear<S: SeabedSurface + ?Sized>(
 }
 
 /// The penetrating parts of the curve `shape` whose nodes have the clearances `ends`
-/// (`delta`: their penetrations with the offset): over a plane seabed, settled by
-/// [`plane_gap_bound`] when it decides, else sampled. Touching within TOUCHING_GAP_M counts
+/// (`delta`: their penetrations with the offset), and whether [`plane_gap_bound`] settled
+/// them as the whole element over a plane seabed: there settled by the bound when it
+/// decides, else sampled. Touching within TOUCHING_GAP_M counts
 /// as contact (zero force, full tangent), so that a pipe laid exactly on the seabed is
 /// supported in the tangent (as the chord contact at δ₁ = δ₂ = 0) whatever the round-off of
 /// its Hermite points.
@@ -329,17 +333,17 @@ fn contact_intervals<S: SeabedSurface + ?Sized>(
     ends: [&Clearance; 2],
     delta: [f64; 2],
     offset_m: f64,
-) -> Intervals {
+) -> (Intervals, bool) {
     if seabed.is_plane() {
         let node_gap = [-delta[0] - TOUCHING_GAP_M, -delta[1] - TOUCHING_GAP_M];
         match plane_gap_bound(shape, &ends[0].normal, node_gap) {
-            GapBound::Clear => return Intervals::none(),
-            GapBound::Penetrating => return Intervals::whole(),
+            GapBound::Clear => return (Intervals::none(), false),
+            GapBound::Penetrating => return (Intervals::whole(), true),
             GapBound::Unknown => {}
         }
     }
     let gap = |xi: f64| seabed.clearance(&shape.point(xi)).gap_m - offset_m - TOUCHING_GAP_M;
-    sampled_intervals(&gap)
+    (sampled_intervals(&gap), false)
 }
 
 /// [`element_hermite_contact`] written into `out`, of the element whose nodes have the
@@ -373,28 +377,26 @@ pub(crate) fn hermite_contact_into<S: SeabedSurface + ?Sized>(
             if seabed.is_plane() && -delta[0].max(delta[1]) > shape.bow_bound_m() + TOUCHING_GAP_M {
                 return;
             }
-            let intervals = contact_intervals(seabed, shape, ends, delta, offset_m);
+            let (intervals, whole_plane) = contact_intervals(seabed, shape, ends, delta, offset_m);
             if intervals.is_empty() {
                 return;
             }
             out.touching = true;
-            out.nodal_contact_length_m = [0.0; 2];
-            if tangent {
-                out.d_force = SMatrix::zeros();
-            }
-            let point = GaussPointContact {
-                seabed,
-                shape,
-                c,
-                offset_m,
-                at_line_end: line_ends.contains(&true),
-            };
+            let at_line_end = line_ends.contains(&true);
             let mut sums = GaussSums::zeros();
-            for &(a, b) in intervals.as_slice() {
-                let half = 0.5 * (b - a);
-                for &(z, w0) in &GAUSS4 {
-                    point.add(a + half * (1.0 + z), w0 * half, tangent, &mut sums, out);
-                }
+            let flags = (at_line_end, tangent);
+            if whole_plane {
+                let n = &ends[0].normal;
+                whole_plane_sums(shape, delta, n, c, flags, &mut sums, out);
+            } else {
+                let point = GaussPointContact {
+                    seabed,
+                    shape,
+                    c,
+                    offset_m,
+                    at_line_end,
+                };
+                point.sums(intervals.as_slice(), tangent, &mut sums, out);
             }
             sums.finish(shape, line_ends, tangent, out);
             if tangent {
@@ -472,6 +474,28 @@ struct GaussPointContact<'a, S: SeabedSurface + ?Sized> {
 }
 
 impl<S: SeabedSurface + ?Sized> GaussPointContact<'_, S> {
+    /// The Gauss sums over the penetrating `intervals` (4 points each) into `sums`, the
+    /// contact lengths into `out` and, with `tangent`, the tangent into `out.d_force`
+    /// (both zeroed first).
+    fn sums(
+        &self,
+        intervals: &[(f64, f64)],
+        tangent: bool,
+        sums: &mut GaussSums,
+        out: &mut ElementContact,
+    ) {
+        out.nodal_contact_length_m = [0.0; 2];
+        if tangent {
+            out.d_force = SMatrix::zeros();
+        }
+        for &(a, b) in intervals {
+            let half = 0.5 * (b - a);
+            for &(z, w0) in &GAUSS4 {
+                self.add(a + half * (1.0 + z), w0 * half, tangent, sums, out);
+            }
+        }
+    }
+
     /// The reaction q = c·δ·n at ξ, with weight `w`, into `sums` (its share of the tangent,
     /// with `tangent`, into `out.d_force`; its contact length into `out`). Nothing where the
     /// point is clear by more than TOUCHING_GAP_M.
@@ -531,3 +555,7 @@ impl<S: SeabedSurface + ?Sized> GaussPointContact<'_, S> {
 #[cfg(test)]
 #[path = "hermite_tests.rs"]
 mod tests;
+
+#[cfg(test)]
+#[path = "hermite/whole_plane_tests.rs"]
+mod whole_plane_tests;
