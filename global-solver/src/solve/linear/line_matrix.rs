@@ -107,13 +107,10 @@ impl LineMatrix {
 
     /// Set every entry to zero (keeping the storage).
     pub fn clear(&mut self) {
-        for m in self
-            .diagonal
-            .iter_mut()
-            .chain(&mut self.lower)
-            .chain(&mut self.upper)
-        {
-            m.fill(0.0);
+        // One fill of each vector's storage (a `fill(0.0)` per 6×6 block was a call to
+        // `memset` per block: 603 calls per evaluation at 200 elements).
+        for blocks in [&mut self.diagonal, &mut self.lower, &mut self.upper] {
+            blocks.fill(Matrix6::zeros());
         }
     }
 
