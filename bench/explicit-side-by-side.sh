@@ -12,7 +12,11 @@
 # or MOORDYN_INCLUDE / MOORDYN_LIB at the two directories. Only our driver is compiled.
 # DTM_FACTOR (default 1.0): MoorDyn's dtM = DTM_FACTOR * l / sqrt(EA/m), l = 500 m / N
 # (the largest stable factor found by trying, BENCHMARKS.md). MD_DECK_ARGS: more options for
-# write_deck.py (e.g. "--threshic 0.01"). Usage:
+# write_deck.py (e.g. "--threshic 0.01"). REPEATS (default 3): each mesh is run that many
+# times, ours and MoorDyn alternating; the table shows the run with the least CPU of each
+# code and the ratio of those minima (on a shared machine other work only ever adds time, so
+# the minimum is the least disturbed estimate), and `pair_ratios` the ratio of every
+# back-to-back pair. Usage:
 #   MOORDYN_PREFIX=/opt/moordyn bash bench/explicit-side-by-side.sh [ELEMENTS...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,12 +39,24 @@ wall() { awk '{printf "%.2f", $1}' "$1"; }
 rows=()
 for n in "${meshes[@]}"; do
   python3 bench/touchdown_500m.py "$n" "$work/m$n.json" --dt 0.1 --duration 60
-  timed "$work/to$n" "$bin" run "$work/m$n.json" --out "$work/r$n" --quiet --plots none >/dev/null
+  python3 bench/moordyn/write_deck.py "$n" "$work/d$n.txt" --dtm-factor "${DTM_FACTOR:-1.0}" ${MD_DECK_ARGS:-} >/dev/null
+  pairs=()
+  for k in $(seq "${REPEATS:-3}"); do
+    rm -rf "$work/r$n.$k"
+    timed "$work/to$n.$k" "$bin" run "$work/m$n.json" --out "$work/r$n.$k" --quiet --plots none >/dev/null
+    timed "$work/tm$n.$k" "$work/moordyn-driver" "$work/d$n.txt" "$work/md$n.csv" 60 > "$work/mdlog$n.$k" 2>&1 \
+      || echo "MoorDyn failed at $n elements: $(tail -n 3 "$work/mdlog$n.$k")" >&2
+    pairs+=("$(awk -v a="$(cpu "$work/tm$n.$k")" -v b="$(cpu "$work/to$n.$k")" 'BEGIN{printf "%.2f", a/b}')")
+    # The least-CPU run of each code so far is the one reported.
+    if [ "$k" = 1 ] || awk -v a="$(cpu "$work/to$n.$k")" -v b="$(cpu "$work/to$n")" 'BEGIN{exit !(a < b)}'; then
+      cp "$work/to$n.$k" "$work/to$n"; rm -rf "$work/r$n"; cp -r "$work/r$n.$k" "$work/r$n"
+    fi
+    if [ "$k" = 1 ] || awk -v a="$(cpu "$work/tm$n.$k")" -v b="$(cpu "$work/tm$n")" 'BEGIN{exit !(a < b)}'; then
+      cp "$work/tm$n.$k" "$work/tm$n"; cp "$work/mdlog$n.$k" "$work/mdlog$n"
+    fi
+  done
   ours=$(python3 -c 'import json,sys; d=json.load(open(sys.argv[1]))["dynamics"]; s=d["steps"]
 print("%.3f %.2f %d" % (1e3 * d["wall_time_s"] / s, d["newton_iterations"] / s, s))' "$work/r$n/summary.json")
-  python3 bench/moordyn/write_deck.py "$n" "$work/d$n.txt" --dtm-factor "${DTM_FACTOR:-1.0}" ${MD_DECK_ARGS:-} >/dev/null
-  timed "$work/tm$n" "$work/moordyn-driver" "$work/d$n.txt" "$work/md$n.csv" 60 > "$work/mdlog$n" 2>&1 \
-    || echo "MoorDyn failed at $n elements: $(tail -n 3 "$work/mdlog$n")" >&2
   tail -n 1 "$work/mdlog$n" > "$work/mdout$n"   # the driver's summary line (MoorDyn logs above it)
   grep -h "error after" "$work/mdlog$n" | sed "s/^/  MoorDyn IC, $n elements: /" || true
   read -r ms it steps <<<"$ours"
@@ -48,11 +64,11 @@ print("%.3f %.2f %d" % (1e3 * d["wall_time_s"] / s, d["newton_iterations"] / s, 
   mstat=$(sed 's/.*status=\([^ ]*\).*/\1/' "$work/mdout$n")
   minit=$(sed 's/.*init_s=\([^ ]*\).*/\1/' "$work/mdout$n"); mdyn=$(sed 's/.*dyn_s=\([^ ]*\).*/\1/' "$work/mdout$n")
   ratio=$(awk -v a="$(cpu "$work/tm$n")" -v b="$(cpu "$work/to$n")" 'BEGIN{printf "%.2f", a/b}')
-  rows+=("$(printf '%-6s %-9s %-9s %-9s %-7s %-10s %-9s %-15s %-12s %-8s %-6s %s' "$n" "$(wall "$work/to$n")" \
-    "$(cpu "$work/to$n")" "$ms" "$it" "$(wall "$work/tm$n")" "$(cpu "$work/tm$n")" "$minit/$mdyn" "$dtm" "$msteps" "$mstat" "$ratio")")
+  rows+=("$(printf '%-6s %-9s %-9s %-9s %-7s %-10s %-9s %-15s %-12s %-8s %-6s %-17s %s' "$n" "$(wall "$work/to$n")" \
+    "$(cpu "$work/to$n")" "$ms" "$it" "$(wall "$work/tm$n")" "$(cpu "$work/tm$n")" "$minit/$mdyn" "$dtm" "$msteps" "$mstat" "$ratio" "$(IFS=/; echo "${pairs[*]}")")")
   echo "== $n elements: sanity (ours vs MoorDyn)"
   python3 bench/moordyn/compare.py "$work/r$n/timeseries.csv" "$work/md$n.csv" 10
 done
-printf '%-6s %-9s %-9s %-9s %-7s %-10s %-9s %-15s %-12s %-8s %-6s %s\n' elements ours_wall ours_cpu \
-  ms/step it/step md_wall md_cpu md_init/dyn_s dtM_s md_steps md_ok cpu_ratio_md/ours
+printf '%-6s %-9s %-9s %-9s %-7s %-10s %-9s %-15s %-12s %-8s %-6s %-17s %s\n' elements ours_wall ours_cpu \
+  ms/step it/step md_wall md_cpu md_init/dyn_s dtM_s md_steps md_ok cpu_ratio_md/ours pair_ratios
 printf '%s\n' "${rows[@]}"
