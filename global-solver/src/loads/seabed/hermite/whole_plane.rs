@@ -20,7 +20,7 @@
 //! two agree to round-off (`whole_plane_tests`); this one builds the 12×12 tangent once per
 //! element instead of once per Gauss point.
 
-use nalgebra::{SMatrix, SVector, Vector3};
+use nalgebra::{SVector, Vector3};
 
 use super::{ElementContact, GaussSums, HermiteShape};
 
@@ -75,13 +75,26 @@ pub(super) fn whole_plane_sums(
     let beta = normal_columns(shape, normal);
     shape.b_transpose_times(&p, &qn, &mut sums.d_btq);
     // Σⱼ Mᵢⱼ·βⱼ for each i.
-    let mixed: [SVector<f64, 12>; 4] =
-        std::array::from_fn(|i| (0..4).map(|j| PRODUCTS[i][j] * beta[j]).sum());
-    let mut rank: SMatrix<f64, 12, 12> = SMatrix::zeros();
-    for (b, m) in beta.iter().zip(&mixed) {
-        rank += b * m.transpose();
+    let mut mixed = [SVector::<f64, 12>::zeros(); 4];
+    for (m, row) in mixed.iter_mut().zip(&PRODUCTS) {
+        for (b, &w) in beta.iter().zip(row) {
+            *m += w * b;
+        }
     }
-    out.d_force = l * (sums.d_btq - c * rank);
+    // L·(∂(Bᵀq) − c·Σᵢ βᵢ·(Σⱼ Mᵢⱼβⱼ)ᵀ), column by column (each column a sum of four
+    // 12-vectors, in registers; no 12×12 temporary).
+    let (d, from) = (out.d_force.as_mut_slice(), sums.d_btq.as_slice());
+    for col in 0..12 {
+        let w = [mixed[0][col], mixed[1][col], mixed[2][col], mixed[3][col]];
+        for row in 0..12 {
+            let k = 12 * col + row;
+            let rank = beta[0][row] * w[0]
+                + beta[1][row] * w[1]
+                + beta[2][row] * w[2]
+                + beta[3][row] * w[3];
+            d[k] = l * (from[k] - c * rank);
+        }
+    }
     for (d, m) in sums.d_nodal.iter_mut().zip(&mixed) {
         *d = -c * m;
     }
