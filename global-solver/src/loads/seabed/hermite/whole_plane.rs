@@ -83,16 +83,18 @@ pub(super) fn whole_plane_sums(
     }
     // L·(∂(Bᵀq) − c·Σᵢ βᵢ·(Σⱼ Mᵢⱼβⱼ)ᵀ), column by column (each column a sum of four
     // 12-vectors, in registers; no 12×12 temporary).
-    let (d, from) = (out.d_force.as_mut_slice(), sums.d_btq.as_slice());
-    for col in 0..12 {
+    let columns = out.d_force.as_mut_slice().chunks_exact_mut(12);
+    for (col, (into, from)) in columns
+        .zip(sums.d_btq.as_slice().chunks_exact(12))
+        .enumerate()
+    {
         let w = [mixed[0][col], mixed[1][col], mixed[2][col], mixed[3][col]];
-        for row in 0..12 {
-            let k = 12 * col + row;
+        for (row, (d, f)) in into.iter_mut().zip(from).enumerate() {
             let rank = beta[0][row] * w[0]
                 + beta[1][row] * w[1]
                 + beta[2][row] * w[2]
                 + beta[3][row] * w[3];
-            d[k] = l * (from[k] - c * rank);
+            *d = l * (f - c * rank);
         }
     }
     for (d, m) in sums.d_nodal.iter_mut().zip(&mixed) {
