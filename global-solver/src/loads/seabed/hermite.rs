@@ -29,7 +29,10 @@
 //! penetrating sub-interval is integrated with 4-point Gauss–Legendre. For a plane seabed g
 //! is a cubic in ξ, every integrand is a polynomial of degree ≤ 6 and the quadrature is
 //! exact; the integrand vanishes at the roots, so the motion of the contact boundary adds
-//! nothing to the tangent (Leibniz), which is therefore the exact derivative. For a profile
+//! nothing to the tangent (Leibniz), which is therefore the exact derivative. An element
+//! that the bound settles as penetrating over its whole length gets the same sums in closed
+//! form from the Hermite moments ([`whole_plane`]: one tangent per element, not one per Gauss
+//! point). For a profile
 //! seabed the same rule integrates the (non-polynomial) gap approximately, converging with
 //! the element length.
 
