@@ -13,6 +13,7 @@ use super::DynamicProblem;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::line_model::LineModel;
+use crate::solve::linear::dot;
 
 /// Strain energy of the elements in `a` (section forces of the evaluated state), J, for
 /// linear-elastic laws: `N²·l/(2EA) + T²·l/(2GJ) + ½∫M·κ ds`, the last by Simpson's rule on
@@ -426,10 +427,6 @@ fn trapezoidal_work(dq: &[f64], f0: &[f64], f1: &[f64], reach: Reach) -> f64 {
             .map(|(d, (a, b))| d * 0.5 * (a + b))
             .sum(),
     }
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// The step's increments, 6 per node: Δx and the spatial rotation vector log(R₁·R₀ᵀ).

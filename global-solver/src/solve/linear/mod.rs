@@ -13,3 +13,8 @@ mod lu6;
 
 pub use banded::{BandMatrix, SingularMatrix};
 pub use line_matrix::{LineFactorisation, LineMatrix};
+
+/// The dot product `a·b` of two vectors of DOFs, summed in DOF order.
+pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}

@@ -4,17 +4,20 @@
 use super::*;
 use crate::loads::seabed::surface::Seabed;
 
-/// Every field of a contact that the sums set (with the tangent: its derivatives too).
-fn fields(c: &ElementContact, tangent: bool) -> Vec<f64> {
-    let mut v: Vec<f64> = c.force.iter().copied().collect();
-    v.extend(c.nodal_normal_force_n);
-    v.extend(c.nodal_contact_length_m);
+/// Every quantity of a contact that the sums set, one vector each (the forces and moments,
+/// nodal normal forces, contact lengths and, with the tangent, their derivatives).
+fn quantities(c: &ElementContact, tangent: bool) -> Vec<Vec<f64>> {
+    let mut q = vec![
+        c.force.iter().copied().collect(),
+        c.nodal_normal_force_n.to_vec(),
+        c.nodal_contact_length_m.to_vec(),
+    ];
     if tangent {
-        v.extend(c.d_force.iter());
-        v.extend(c.d_nodal_normal_force.iter().flat_map(|d| d.iter()));
-        v.extend(c.d_nodal_contact_length.iter().flat_map(|d| d.iter()));
+        q.push(c.d_force.iter().copied().collect());
+        q.push(c.d_nodal_normal_force.iter().flatten().copied().collect());
+        q.push(c.d_nodal_contact_length.iter().flatten().copied().collect());
     }
-    v
+    q
 }
 
 /// Elements of 0.5–5 m sunk 0.05–0.5 m into a flat and an inclined plane, bent by up to
@@ -77,18 +80,16 @@ fn the_closed_form_is_the_gauss_rule_on_a_plane() {
                     };
                     point.sums(&[(0.0, 1.0)], tangent, &mut sums, &mut gauss);
                     sums.finish(&shape, line_ends, tangent, &mut gauss);
-                    let (a, b) = (fields(&fast, tangent), fields(&gauss, tangent));
-                    // Scales per quantity: forces, moments, nodal forces, lengths, tangent.
-                    let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-                    for (i, (p, q)) in a.iter().zip(&b).enumerate() {
-                        let s = match i {
-                            0..=11 => b[..12].iter().fold(0.0f64, |m, x| m.max(x.abs())),
-                            _ => scale,
-                        };
-                        assert!(
-                            (p - q).abs() <= 1e-12 * s,
-                            "entry {i}: {p} against {q} (scale {s}), line ends {line_ends:?}"
-                        );
+                    let (a, b) = (quantities(&fast, tangent), quantities(&gauss, tangent));
+                    for (k, (qa, qb)) in a.iter().zip(&b).enumerate() {
+                        let scale = qb.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+                        for (i, (p, q)) in qa.iter().zip(qb).enumerate() {
+                            assert!(
+                                (p - q).abs() <= 1e-12 * scale,
+                                "quantity {k} entry {i}: {p} against {q} (scale {scale}), \
+                                 line ends {line_ends:?}"
+                            );
+                        }
                     }
                 }
             }

@@ -19,6 +19,8 @@
 //! update makes the second and later chord steps of a run contract faster (on the whipping
 //! touchdown riser 4e-1 → 1e-4 N instead of → 1e-2 N, BENCHMARKS.md session 13).
 
+use crate::solve::linear::dot;
+
 /// The largest |αₖ| at which the update is applied (beyond it 1/(1 − α) amplifies the step
 /// and the secant information is no longer trustworthy: the run is restarted as plain chord
 /// steps, as QNERR restarts when its contraction test fails).
@@ -79,10 +81,6 @@ impl ChordRun {
             self.len = 0;
         }
     }
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// `y += c·x`.
