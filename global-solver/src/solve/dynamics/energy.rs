@@ -197,14 +197,8 @@ impl EnergyBalance {
             // Zero from its first sizing: swapped only with the snapshot's, zero too.
             None => self.stiffness_force.resize(n, 0.0),
         }
-        self.forces_now.evaluate(
-            p,
-            &s.config,
-            s.time_s,
-            &s.static_residual,
-            view.assembly,
-            &self.harmonic,
-        );
+        self.forces_now
+            .evaluate(p, &s.config, s.time_s, view.assembly, &self.harmonic);
         self.record_stored(p, &s.config, view.assembly);
         self.mv1.resize(n, 0.0);
         p.mass_times(&s.velocity, &mut self.mv1);
@@ -226,26 +220,24 @@ impl EnergyBalance {
             p.mass_times(&prev.velocity, &mut self.mv0);
             let k0 = 0.5 * dot(&prev.velocity, &self.mv0);
             increments(&prev.config, &s.config, &mut self.dq);
-            let (mut support, mut load, mut damping) = (0.0, 0.0, 0.0);
-            for (i, &d) in self.dq.iter().enumerate() {
-                let rs = 0.5 * (prev.static_residual[i] + s.static_residual[i]);
-                let cv = 0.5
-                    * (a0 * (self.mv0[i] + self.mv1[i])
-                        + prev.stiffness_damping_force[i]
-                        + self.stiffness_force[i]);
-                load -= d * rs;
-                damping += d * cv;
-                if held[i] {
-                    support += d * 0.5 * (prev.support_force[i] + support_force[i]);
-                }
-            }
+            let (load, damping) = step_balance(
+                &self.dq,
+                [&prev.static_residual, &s.static_residual],
+                [&self.mv0, &self.mv1],
+                a0,
+                [&prev.stiffness_damping_force, &self.stiffness_force],
+            );
+            let support: f64 = (0..n)
+                .filter(|&i| held[i])
+                .map(|i| self.dq[i] * 0.5 * (prev.support_force[i] + support_force[i]))
+                .sum();
             let t = &mut self.totals;
             t.support_work_j += support;
             t.load_work_less_internal_work_j += load;
             t.rayleigh_damping_dissipated_j += damping;
             t.kinetic_change_j += k1 - k0;
             t.gross_input_work_j += support.abs() + load.abs() + damping.abs();
-            self.record_work_by_kind();
+            self.record_work_by_kind(load);
         } else {
             let mut ma = vec![0.0; n];
             p.mass_times(&s.acceleration, &mut ma);
@@ -303,13 +295,13 @@ impl EnergyBalance {
     }
 
     /// The trapezoidal work of every kind of force over the step `self.dq`, between the
-    /// forces of the last state (`forces_before`) and of this one (`forces_now`).
+    /// forces of the last state (`forces_before`) and of this one (`forces_now`), and the
+    /// sea's as the remainder (module [`super::work_by_kind`]): with `load` = −Σ Δq·r̄ the
+    /// step's load less internal work, W_sea = W_int + load − Σ_kinds W_kind.
     ///
-    /// Only the DOFs where either force may be non-zero ([`Reach`]) are summed, in their
-    /// order: the terms left out are ±0 (finite Δq), which change no partial sum but the sign
-    /// of a zero one, and a total `+0.0 + (±0)` is `+0.0` (a total is never −0.0), so the
-    /// totals are those of the sum over every DOF bit for bit.
-    fn record_work_by_kind(&mut self) {
+    /// Only the DOFs where either force may be non-zero ([`Reach`]) are summed: the terms
+    /// left out are ±0 (finite Δq).
+    fn record_work_by_kind(&mut self, load: f64) {
         let work = |k: Kind| -> f64 {
             let reach = self.forces_before.reach(k).max(self.forces_now.reach(k));
             trapezoidal_work(
@@ -323,7 +315,6 @@ impl EnergyBalance {
             Kind::Gravity,
             Kind::Buoyancy,
             Kind::PointLoads,
-            Kind::Sea,
             Kind::SeabedNormal,
             Kind::SeabedFriction,
             Kind::EndSprings,
@@ -334,11 +325,11 @@ impl EnergyBalance {
         t.gravity_work_j += w[0];
         t.buoyancy_work_j += w[1];
         t.point_load_work_j += w[2];
-        t.hydrodynamic_work_j += w[3];
-        t.seabed_normal_work_j += w[4];
-        t.seabed_friction_work_j += w[5];
-        t.end_spring_work_j += w[6];
-        t.internal_work_j += w[7];
+        t.seabed_normal_work_j += w[3];
+        t.seabed_friction_work_j += w[4];
+        t.end_spring_work_j += w[5];
+        t.internal_work_j += w[6];
+        t.hydrodynamic_work_j += w[6] + load - w[..6].iter().sum::<f64>();
     }
 
     /// The bending hysteresis dissipated since the last recorded state.
@@ -414,19 +405,58 @@ impl EnergyBalance {
 }
 
 /// The trapezoidal work `Σ Δq·½(f₀ + f₁)` of a force `f0` → `f1` over the increments `dq`,
-/// summed in DOF order over the DOFs where either force may be non-zero (`reach`; see
+/// over the DOFs where either force may be non-zero (`reach`; see
 /// [`EnergyBalance::record_work_by_kind`] for why the others can be left out).
 fn trapezoidal_work(dq: &[f64], f0: &[f64], f1: &[f64], reach: Reach) -> f64 {
-    let term = |i: usize| dq[i] * 0.5 * (f0[i] + f1[i]);
     match reach {
         Reach::Nowhere => 0.0,
-        Reach::Vertical => (2..dq.len()).step_by(DOF_PER_NODE).map(term).sum(),
-        Reach::Anywhere => dq
-            .iter()
-            .zip(f0.iter().zip(f1))
-            .map(|(d, (a, b))| d * 0.5 * (a + b))
-            .sum(),
+        Reach::Vertical => {
+            let term = |i: usize| dq[i] * 0.5 * (f0[i] + f1[i]);
+            (2..dq.len()).step_by(DOF_PER_NODE).map(term).sum()
+        }
+        Reach::Anywhere => 0.5 * lane_sum(dq, [f0, f1], |d, [a, b]| d * (a + b)),
     }
+}
+
+/// The step's load less internal work `−Σ Δq·r̄` and the damping dissipation
+/// `Σ Δq·(C·v)‾`, with r the static residuals `r`, `mv` the products M·v and `kv` the
+/// objective stiffness-proportional damping forces at the two ends of the step
+/// (C·v = a₀·M·v + kv; [`EnergyBalance`]), by the trapezoidal rule.
+fn step_balance(
+    dq: &[f64],
+    r: [&[f64]; 2],
+    mv: [&[f64]; 2],
+    a0: f64,
+    kv: [&[f64]; 2],
+) -> (f64, f64) {
+    let load = -0.5 * lane_sum(dq, r, |d, [a, b]| d * (a + b));
+    let damping = 0.5
+        * lane_sum(dq, [mv[0], mv[1], kv[0], kv[1]], |d, [m0, m1, k0, k1]| {
+            d * (a0 * (m0 + m1) + k0 + k1)
+        });
+    (load, damping)
+}
+
+/// `Σᵢ term(dqᵢ, [fᵢ…])` over the DOFs, in four partial sums over i mod 4 added at the end
+/// (the additions of consecutive terms do not wait on each other; the order is fixed, so
+/// the sum is the same on every run).
+fn lane_sum<const K: usize>(
+    dq: &[f64],
+    f: [&[f64]; K],
+    term: impl Fn(f64, [f64; K]) -> f64,
+) -> f64 {
+    const LANES: usize = 4;
+    let n = dq.len();
+    assert!(f.iter().all(|v| v.len() == n), "one entry per DOF");
+    let mut acc = [0.0; LANES];
+    let whole = n - n % LANES;
+    for i in (0..whole).step_by(LANES) {
+        for (k, a) in acc.iter_mut().enumerate() {
+            *a += term(dq[i + k], f.map(|v| v[i + k]));
+        }
+    }
+    let tail: f64 = (whole..n).map(|i| term(dq[i], f.map(|v| v[i]))).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
 /// The step's increments, 6 per node: Δx and the spatial rotation vector log(R₁·R₀ᵀ).
@@ -447,8 +477,10 @@ mod tests {
     use super::*;
 
     /// The work summed over a kind's reach only, added to running totals, equals the sum over
-    /// every DOF bit for bit: forces zero (+0.0 and −0.0) off the z DOFs or everywhere,
-    /// increments of both signs, totals starting at +0.0 and accumulated over several steps.
+    /// every DOF: bit for bit for forces zero (+0.0 and −0.0) off the z DOFs or everywhere,
+    /// to round-off (1e-14 of the sum of the terms' magnitudes: the four partial sums of
+    /// [`lane_sum`]) for forces anywhere; increments of both signs, 42 DOFs (two past the
+    /// last whole group of four), totals starting at +0.0 and accumulated over several steps.
     #[test]
     fn work_over_the_reach_is_the_full_sum() {
         let n = 6 * 7;
@@ -458,7 +490,7 @@ mod tests {
                 .map(|(d, (a, b))| d * 0.5 * (a + b))
                 .sum()
         };
-        let (mut reach_total, mut full_total) = ([0.0; 3], [0.0; 3]);
+        let (mut reach_total, mut full_total, mut scale) = ([0.0; 3], [0.0; 3], 0.0);
         for step in 0..5 {
             let dq: Vec<f64> = (0..n)
                 .map(|i| (0.7 * (i + step) as f64).sin() * 1e-3)
@@ -487,11 +519,17 @@ mod tests {
             for (c, (f0, f1, reach)) in cases.iter().enumerate() {
                 reach_total[c] += trapezoidal_work(&dq, f0, f1, *reach);
                 full_total[c] += full(&dq, f0, f1);
-                assert_eq!(
-                    reach_total[c].to_bits(),
-                    full_total[c].to_bits(),
-                    "{reach:?}"
-                );
+                if *reach == Reach::Anywhere {
+                    scale += (0..n).map(|i| (dq[i] * (f0[i] + f1[i])).abs()).sum::<f64>();
+                    let error = (reach_total[c] - full_total[c]).abs();
+                    assert!(error <= 1e-14 * scale, "{error} of {scale}");
+                } else {
+                    assert_eq!(
+                        reach_total[c].to_bits(),
+                        full_total[c].to_bits(),
+                        "{reach:?}"
+                    );
+                }
             }
         }
         assert!(reach_total[0] != 0.0 && reach_total[2] != 0.0);

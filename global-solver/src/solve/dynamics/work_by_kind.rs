@@ -1,16 +1,19 @@
 //! The forces on a line state split by kind, for the energy bookkeeping
 //! ([`super::energy::EnergyBalance`]): the step's residual `f_int − f_ext` holds them all in
 //! one vector; here each cheap external kind is evaluated on its own at the converged state,
-//! the internal force and the seabed's are those the step's last Newton evaluation assembled
-//! at that state ([`Assembly::internal_force`], [`Assembly::seabed_force`]: Newton evaluates
-//! the residual after its last correction, so they are the forces of the converged state
-//! and of `r`), and the sea's load (drag, fluid inertia and, with waves, the buoyancy under
-//! the instantaneous surface) is what the residual holds besides them:
-//! `f_sea = f_int − r − Σ_kinds f_kind`.
+//! and the internal force and the seabed's are those the step's last Newton evaluation
+//! assembled at that state ([`Assembly::internal_force`], [`Assembly::seabed_force`]: Newton
+//! evaluates the residual after its last correction, so they are the forces of the
+//! converged state and of `r`). The sea's load (drag, fluid inertia and, with waves, the
+//! buoyancy under the instantaneous surface) is what the residual holds besides them,
+//! `f_sea = f_int − r − Σ_kinds f_kind`; the trapezoidal work is linear in the force, so the
+//! bookkeeping takes the sea's work as that same remainder of the works and no sea force is
+//! formed.
 //!
 //! Kinds: weight in air, still-water buoyancy (when the weight carries it), point loads at
 //! their dynamic factors and the harmonic forces, seabed normal penalty, seabed friction, end
-//! springs, the sea. All as external forces on the line, 6 per node (N, N·m).
+//! springs, and the internal force. All as external forces on the line (the internal one as
+//! `f_int`), 6 per node (N, N·m).
 
 use super::excitation::HarmonicForce;
 use super::DynamicProblem;
@@ -28,13 +31,12 @@ pub enum Kind {
     SeabedNormal,
     SeabedFriction,
     EndSprings,
-    Sea,
     /// The internal (element) force, `f_int`, not an external load.
     Internal,
 }
 
 /// Number of [`Kind`]s.
-pub const KINDS: usize = 8;
+pub const KINDS: usize = 7;
 
 /// The DOFs where the force of a kind may be non-zero (it is +0.0 at the others).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Default)]
@@ -69,8 +71,8 @@ impl ForcesByKind {
 
     /// Size every kind to `n` DOFs and zero what the evaluation accumulates into: the z
     /// entries of the weight and buoyancy (their other entries are never written), the
-    /// point loads, end springs and friction when the line has them; the sea, internal and
-    /// (with a seabed) seabed normal forces are written whole, the kinds the line has none
+    /// point loads, end springs and friction when the line has them; the internal and (with
+    /// a seabed) seabed normal forces are written whole, the kinds the line has none
     /// of stay zero from their first sizing. Sets [`Self::reach`].
     fn prepare(&mut self, n: usize, point_loads: bool, end_springs: bool, seabed: (bool, bool)) {
         use Reach::{Anywhere, Nowhere, Vertical};
@@ -81,7 +83,6 @@ impl ForcesByKind {
         self.reach[Kind::SeabedNormal as usize] = reach(seabed.0);
         self.reach[Kind::SeabedFriction as usize] = reach(seabed.0 && seabed.1);
         self.reach[Kind::EndSprings as usize] = reach(end_springs);
-        self.reach[Kind::Sea as usize] = Anywhere;
         self.reach[Kind::Internal as usize] = Anywhere;
         let accumulated = [Kind::PointLoads, Kind::EndSprings, Kind::SeabedFriction];
         for (k, v) in self.kinds.iter_mut().enumerate() {
@@ -100,8 +101,7 @@ impl ForcesByKind {
     }
 
     /// Evaluate every kind at `config` and time `time_s` of `p` (its committed history: call
-    /// after the step converged), with the step's `static_residual` = f_int − f_ext, the
-    /// evaluation `a` at `config` (the last of the step's Newton iterations: its internal
+    /// after the step converged), with the evaluation `a` at `config` (the last of the step's Newton iterations: its internal
     /// and seabed forces are taken as they are, no second pass over the elements or the
     /// seabed) and the harmonic forces `harmonic` of the run.
     pub(crate) fn evaluate(
@@ -109,7 +109,6 @@ impl ForcesByKind {
         p: &DynamicProblem<'_>,
         config: &Configuration,
         time_s: f64,
-        static_residual: &[f64],
         a: &Assembly,
         harmonic: &[HarmonicForce],
     ) {
@@ -153,14 +152,6 @@ impl ForcesByKind {
         }
         self.seabed(p, config, a);
         self.kinds[Kind::Internal as usize].copy_from_slice(&a.internal_force);
-        let (known, rest) = self.kinds.split_at_mut(Kind::Sea as usize);
-        let [sea, internal] = rest else {
-            unreachable!("Sea and Internal are the last two kinds")
-        };
-        for i in 0..n {
-            let k: f64 = known.iter().map(|v| v[i]).sum();
-            sea[i] = internal[i] - static_residual[i] - k;
-        }
     }
 
     /// The weight in air (−½·f·w·l on the z of each node of an element, as
