@@ -29,6 +29,10 @@ pub struct Assembly {
     /// The seabed's external force on the line alone (normal contact and friction), per DOF
     /// (N, N·m), as it entered `residual` (with the opposite sign).
     pub seabed_force: Vec<f64>,
+    /// The nodal force of the elements' extra local forces alone (the stiffness-proportional
+    /// damping of the dynamics, [`assemble_with_local_forces`]), per DOF (N, N·m), part of
+    /// `residual`; empty without them.
+    pub extra_force: Vec<f64>,
     /// `∂residual/∂q`: current only when `evaluated` is [`Want::Tangent`].
     pub tangent: LineMatrix,
     /// What the last evaluation into this assembly computed ([`Want::Residual`]: the
@@ -68,6 +72,7 @@ impl Assembly {
             residual: vec![0.0; n],
             internal_force: vec![0.0; n],
             seabed_force: vec![0.0; n],
+            extra_force: Vec::new(),
             tangent: LineMatrix::new(n),
             evaluated: Want::Tangent,
             sections: Vec::with_capacity(line.elements.len()),
@@ -154,7 +159,8 @@ pub fn assemble_for(
 /// element, or empty for none: the stiffness-proportional damping of the dynamics),
 /// transformed with the element's elastic force ([`element_response_with`]). It enters the
 /// residual and the tangent; `internal_force` and the force scales stay the elastic forces'
-/// (the extra force's own nodal force, [`LocalForce::global_force`], taken back out).
+/// (the extra force's own nodal force, [`ElementResponse::extra_force`], taken back out and
+/// summed into `out.extra_force`).
 #[allow(clippy::too_many_arguments)] // the assembly's inputs, each one thing
 pub(crate) fn assemble_with_local_forces(
     want: Want,
@@ -174,6 +180,10 @@ pub(crate) fn assemble_with_local_forces(
     for v in [&mut out.internal_force, &mut out.seabed_force] {
         v.clear();
         v.resize(n, 0.0);
+    }
+    out.extra_force.clear();
+    if !local_forces.is_empty() {
+        out.extra_force.resize(n, 0.0);
     }
     if want.tangent() {
         out.tangent.clear();
@@ -320,7 +330,19 @@ fn add_element(
 ) {
     let [n1, n2] = line.mesh.elements[ei].nodes;
     let dofs = [6 * n1, 6 * n2];
-    let elastic = extra.map(|x| r.force - x.global_force);
+    let elastic = extra.map(|_| r.force - r.extra_force);
+    if extra.is_some() {
+        for (f, &o) in r
+            .extra_force
+            .as_slice()
+            .chunks_exact(DOF_PER_NODE)
+            .zip(&dofs)
+        {
+            for (e, x) in out.extra_force[o..o + DOF_PER_NODE].iter_mut().zip(f) {
+                *e += x;
+            }
+        }
+    }
     let internal_force = elastic.as_ref().unwrap_or(&r.force);
     for ((f, fi), &o) in r
         .force

@@ -53,6 +53,9 @@ pub struct ElementResponse {
     pub current_length_m: f64,
     /// Local forces `[N, m₁, m₂]` (before the spin transformation) and Gauss-point results.
     pub local: LocalResponse,
+    /// The global nodal force of the extra local force alone, part of `force`
+    /// ([`element_response_with`]; zero without one), N and N·m.
+    pub extra_force: Vector12,
 }
 
 /// The co-rotational element frame and local deformations.
@@ -184,7 +187,8 @@ pub fn element_response_into(
 /// global force and tangent are those of the local pair `(f_l + f_x, k_l + k_x)`, which is
 /// the sum of the two transformations (the transformation is linear in the local force and
 /// tangent, Battini & Pacoste 2002, eq. 38–60) at the cost of one. `r.local` stays the
-/// elastic response (the section forces an engineer reads).
+/// elastic response (the section forces an engineer reads); `r.extra_force` is the extra
+/// force's own global nodal force, from the same maps of the frame.
 pub(crate) fn element_response_with(
     nodes: &ElementNodes,
     props: &LocalProperties,
@@ -213,22 +217,29 @@ pub(crate) fn element_response_with(
             &mut r.force,
             &mut r.tangent,
         ),
-        (Want::Tangent, Some(x)) => frame.write_global_force_and_tangent(
-            &(r.local.force + x.force),
-            &(r.local.tangent + x.tangent),
-            &mut r.force,
-            &mut r.tangent,
+        (Want::Tangent, Some(x)) => frame.write_global_force_tangent_and_part(
+            (&(r.local.force + x.force), &(r.local.tangent + x.tangent)),
+            &x.force,
+            (&mut r.force, &mut r.tangent),
+            &mut r.extra_force,
         ),
         (Want::Residual, None) => frame.write_global_force(&r.local.force, &mut r.force),
-        (Want::Residual, Some(x)) => {
-            frame.write_global_force(&(r.local.force + x.force), &mut r.force)
-        }
+        (Want::Residual, Some(x)) => frame.write_global_force_and_part(
+            &(r.local.force + x.force),
+            &x.force,
+            &mut r.force,
+            &mut r.extra_force,
+        ),
+    }
+    if extra.is_none() {
+        r.extra_force = Vector12::zeros();
     }
 }
 
 /// A force acting on an element's local deformations `[ū, θ̄₁, θ̄₂]` besides the elastic
-/// one (the stiffness-proportional damping), with its derivative with respect to them, and
-/// the global nodal force it makes on its own (to keep it apart in the bookkeeping).
+/// one (the stiffness-proportional damping), with its derivative with respect to them (its
+/// global nodal force on its own, kept apart in the bookkeeping, is
+/// [`ElementResponse::extra_force`]).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct LocalForce {
     /// The element's co-rotated frame at the nodes of the evaluation, in which `force`
@@ -240,8 +251,6 @@ pub(crate) struct LocalForce {
     /// Its derivative with respect to the local deformations (zero when only the residual
     /// is wanted).
     pub tangent: SMatrix<f64, 7, 7>,
-    /// [`CorotatedFrame::write_global_force`] of `force`.
-    pub global_force: Vector12,
 }
 
 impl ElementResponse {
@@ -252,6 +261,7 @@ impl ElementResponse {
             tangent: Matrix12::zeros(),
             frame: Matrix3::identity(),
             current_length_m: 0.0,
+            extra_force: Vector12::zeros(),
             local: LocalResponse {
                 force: nalgebra::SVector::zeros(),
                 tangent: nalgebra::SMatrix::zeros(),

@@ -168,7 +168,6 @@ fn local_extra(nodes: &ElementNodes) -> LocalForce {
         frame: CorotatedFrame::new(nodes),
         force,
         tangent,
-        global_force: Vector12::zeros(),
     }
 }
 
@@ -193,8 +192,8 @@ fn global_force_is_the_force_of_the_full_transformation() {
 /// as the dynamics assembles the stiffness-proportional damping) gives the sum of the two
 /// transformations: force and tangent to 1e-13 of their largest entries (the
 /// transformation is linear in the local pair; only the rounding differs); the elastic
-/// local response is unchanged, and a residual-only evaluation gives the same force bit
-/// for bit.
+/// local response is unchanged, a residual-only evaluation gives the same force bit for
+/// bit, and the extra force's own nodal force is its own transformation bit for bit.
 #[test]
 fn extra_local_force_is_transformed_as_the_sum_of_both() {
     for n in [
@@ -226,5 +225,14 @@ fn extra_local_force_is_transformed_as_the_sum_of_both() {
         assert_eq!(fused.local.force, elastic.local.force);
         assert_eq!(fused.local.tangent, elastic.local.tangent);
         assert_eq!(fused_for(Want::Residual).force, fused.force);
+        // The extra force's own nodal force, from the same maps of the frame: its force-only
+        // transformation bit for bit, with and without the tangent (the assembly takes it
+        // back out of the internal force and sums it as the nodal damping force).
+        let mut own = Vector12::zeros();
+        CorotatedFrame::new(&n).write_global_force(&x.force, &mut own);
+        assert!(own.amax() > 0.0);
+        assert_eq!(fused.extra_force, own);
+        assert_eq!(fused_for(Want::Residual).extra_force, own);
+        assert_eq!(elastic.extra_force, Vector12::zeros());
     }
 }

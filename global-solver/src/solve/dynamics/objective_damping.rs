@@ -157,11 +157,13 @@ impl ObjectiveDamping {
     /// The damping force at the end of a step of length `dt` from the committed state to
     /// `config`, per element in its co-rotated frame, into `out` (one per element): the
     /// local viscous force `f_v = a₁·K_l·ḋ₁`, its derivative `γ/(βΔt)·a₁·K_l` with respect to
-    /// the local deformations (when `want` asks for the tangent; zero otherwise), and its
-    /// global nodal force. Remembers the element rates, the nodal damping force and the power
-    /// as the trial state. The assembly transforms `f_v` with the element's elastic force
+    /// the local deformations (when `want` asks for the tangent; zero otherwise). Remembers
+    /// the element rates and the power as the trial state. The assembly transforms `f_v`
+    /// with the element's elastic force
     /// ([`crate::fem::assembly::assemble_with_local_forces`]), so the frame's tangent is
-    /// built once per element.
+    /// built once per element, and sums its nodal force apart
+    /// ([`crate::fem::assembly::Assembly::extra_force`]): the trial nodal damping force is
+    /// that, given back by [`Self::set_trial_force`].
     pub(crate) fn local_forces(
         &mut self,
         line: &LineModel,
@@ -175,7 +177,6 @@ impl ObjectiveDamping {
             #[inline(always)]
             || {
                 let c_d = c.gamma / (c.beta * dt);
-                self.trial_force.iter_mut().for_each(|f| *f = 0.0);
                 self.trial_power_w = 0.0;
                 out.clear();
                 for e in 0..line.elements.len() {
@@ -195,9 +196,6 @@ impl ObjectiveDamping {
                     let cl = &self.local_damping[e];
                     let fv = cl * s.rate;
                     self.trial_power_w += fv.dot(&s.rate);
-                    let mut global_force = Vector12::zeros();
-                    frame.write_global_force(&fv, &mut global_force);
-                    add_force(line, e, &global_force, &mut self.trial_force);
                     out.push(LocalForce {
                         frame,
                         force: fv,
@@ -206,7 +204,6 @@ impl ObjectiveDamping {
                         } else {
                             Matrix7::zeros()
                         },
-                        global_force,
                     });
                     self.trial[e] = s;
                 }
@@ -227,11 +224,20 @@ impl ObjectiveDamping {
     ) {
         let mut local = Vec::with_capacity(line.elements.len());
         self.local_forces(line, config, (c, dt), Want::Tangent, &mut local);
+        self.trial_force.iter_mut().for_each(|f| *f = 0.0);
         for (e, x) in local.iter().enumerate() {
             let (force, tangent) = x.frame.global_force_and_tangent(&x.force, &x.tangent);
             add_force(line, e, &force, &mut out.residual);
+            add_force(line, e, &force, &mut self.trial_force);
             add_tangent(line, e, &tangent, &mut out.tangent);
         }
+    }
+
+    /// The nodal damping force of the last evaluation, `nodal` (6 per node: the assembly's
+    /// [`crate::fem::assembly::Assembly::extra_force`] of the local forces of
+    /// [`Self::local_forces`]).
+    pub(crate) fn set_trial_force(&mut self, nodal: &[f64]) {
+        self.trial_force.copy_from_slice(nodal);
     }
 
     /// The nodal damping force at the last evaluation (6 per node).

@@ -38,12 +38,39 @@ impl CorotatedFrame {
         force: &mut Vector12,
         tangent: &mut Matrix12,
     ) {
+        self.force_tangent_and_part(local_force, local_tangent, None, force, tangent);
+    }
+
+    /// [`Self::write_global_force_and_tangent`] of the local pair, and into `part_force`
+    /// the global force of `part` alone (a part of `local_force`: the extra force of
+    /// [`super::element_response_with`]), with the frame's maps taken once: `part_force`
+    /// is [`Self::write_global_force`] of `part` bit for bit.
+    pub(crate) fn write_global_force_tangent_and_part(
+        &self,
+        (local_force, local_tangent): (&SVector<f64, 7>, &SMatrix<f64, 7, 7>),
+        part: &SVector<f64, 7>,
+        (force, tangent): (&mut Vector12, &mut Matrix12),
+        part_force: &mut Vector12,
+    ) {
+        let part = Some((part, part_force));
+        self.force_tangent_and_part(local_force, local_tangent, part, force, tangent);
+    }
+
+    /// The two above: the pair's force and tangent, and the optional part's force.
+    fn force_tangent_and_part(
+        &self,
+        local_force: &SVector<f64, 7>,
+        local_tangent: &SMatrix<f64, 7, 7>,
+        part: Option<(&SVector<f64, 7>, &mut Vector12)>,
+        force: &mut Vector12,
+        tangent: &mut Matrix12,
+    ) {
         riser_shared::simd::dispatch(
             #[inline(always)]
             || {
                 let mut fa = SVector::<f64, 7>::zeros();
                 let mut ka = SMatrix::<f64, 7, 7>::zeros();
-                self.spin_force_and_tangent(local_force, local_tangent, &mut fa, &mut ka);
+                let ti = self.spin_force_and_tangent(local_force, local_tangent, &mut fa, &mut ka);
                 let g = self.spin_coefficients();
                 let f_local = b_transpose_times(&g, &fa);
                 let mut k_local = b_transpose_k_b(&g, &ka);
@@ -51,6 +78,10 @@ impl CorotatedFrame {
                 self.subtract_frame_spin_variation(&mut k_local, &g, &fa);
                 self.force_to_global(&f_local, force);
                 self.tangent_to_global(&k_local, tangent);
+                if let Some((p, out)) = part {
+                    let fp = b_transpose_times(&g, &spin_force(p, &ti));
+                    self.force_to_global(&fp, out);
+                }
             },
         )
     }
@@ -62,6 +93,28 @@ impl CorotatedFrame {
     ///
     /// (In the CPU's widest vector build, [`riser_shared::simd`].)
     pub(crate) fn write_global_force(&self, local_force: &SVector<f64, 7>, force: &mut Vector12) {
+        self.force_and_part(local_force, None, force);
+    }
+
+    /// [`Self::write_global_force`] of `local_force` into `force` and of its `part` into
+    /// `part_force`, the frame's maps taken once (each bit for bit its own).
+    pub(crate) fn write_global_force_and_part(
+        &self,
+        local_force: &SVector<f64, 7>,
+        part: &SVector<f64, 7>,
+        force: &mut Vector12,
+        part_force: &mut Vector12,
+    ) {
+        self.force_and_part(local_force, Some((part, part_force)), force);
+    }
+
+    /// The two above.
+    fn force_and_part(
+        &self,
+        local_force: &SVector<f64, 7>,
+        part: Option<(&SVector<f64, 7>, &mut Vector12)>,
+        force: &mut Vector12,
+    ) {
         riser_shared::simd::dispatch(
             #[inline(always)]
             || {
@@ -71,6 +124,10 @@ impl CorotatedFrame {
                 let g = self.spin_coefficients();
                 let f_local = b_transpose_times(&g, &fa);
                 self.force_to_global(&f_local, force);
+                if let Some((p, out)) = part {
+                    let fp = b_transpose_times(&g, &spin_force(p, &ti));
+                    self.force_to_global(&fp, out);
+                }
             },
         )
     }
@@ -78,7 +135,7 @@ impl CorotatedFrame {
     /// Local rotations → local spins (the `B_a` map, `T_s⁻¹` of each end rotation): the
     /// forces `f_a = B_aᵀ·f_l` and the tangent `K_a = B_aᵀ k_l B_a + K_h`, where `K_h` is the
     /// derivative of `T_s⁻ᵀ(θ̄)` at fixed end moments; written into `fa` and `ka` (zero on
-    /// entry).
+    /// entry); returns `[T₁⁻¹, T₂⁻¹]` (bit for bit [`inverse_tangent`] of each end).
     #[inline(always)]
     fn spin_force_and_tangent(
         &self,
@@ -86,7 +143,7 @@ impl CorotatedFrame {
         local_tangent: &SMatrix<f64, 7, 7>,
         fa: &mut SVector<f64, 7>,
         ka: &mut SMatrix<f64, 7, 7>,
-    ) {
+    ) -> [Matrix3<f64>; 2] {
         let kin = &self.kin;
         let m1 = local_force.fixed_rows::<3>(1).into_owned();
         let m2 = local_force.fixed_rows::<3>(4).into_owned();
@@ -119,6 +176,7 @@ impl CorotatedFrame {
             let mut b = ka.fixed_view_mut::<3, 3>(4, 4);
             b += kh2;
         }
+        ti
     }
 
     /// The geometric terms of the chord's rotation (all local, independent rows and columns):

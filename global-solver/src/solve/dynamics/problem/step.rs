@@ -351,7 +351,8 @@ impl NewtonSystem for DynamicProblem<'_> {
         // f_int − f_ext without the damping force.
         self.work.static_residual.clear();
         self.work.static_residual.extend_from_slice(&out.residual);
-        if let Some(k) = &self.damping.stiffness_part {
+        if let Some(k) = &mut self.damping.stiffness_part {
+            k.set_trial_force(&out.extra_force);
             for (r, f) in self.work.static_residual.iter_mut().zip(k.trial_force()) {
                 *r -= f;
             }
