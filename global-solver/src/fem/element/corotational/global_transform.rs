@@ -38,7 +38,7 @@ impl CorotatedFrame {
         force: &mut Vector12,
         tangent: &mut Matrix12,
     ) {
-        self.force_tangent_and_part(local_force, local_tangent, None, force, tangent);
+        self.force_tangent_and_part(local_force, local_tangent, force, tangent, |_, _| {});
     }
 
     /// [`Self::write_global_force_and_tangent`] of the local pair, and into `part_force`
@@ -52,18 +52,23 @@ impl CorotatedFrame {
         (force, tangent): (&mut Vector12, &mut Matrix12),
         part_force: &mut Vector12,
     ) {
-        let part = Some((part, part_force));
-        self.force_tangent_and_part(local_force, local_tangent, part, force, tangent);
+        self.force_tangent_and_part(local_force, local_tangent, force, tangent, |g, ti| {
+            let fp = b_transpose_times(g, &spin_force(part, ti));
+            self.force_to_global(&fp, part_force);
+        });
     }
 
-    /// The two above: the pair's force and tangent, and the optional part's force.
+    /// The two above: the pair's force and tangent, then `part(g, ti)` with the frame's
+    /// spin map and the ends' `T⁻¹` (a closure, so that the pair alone compiles to the
+    /// pair's operations only).
+    #[inline(always)]
     fn force_tangent_and_part(
         &self,
         local_force: &SVector<f64, 7>,
         local_tangent: &SMatrix<f64, 7, 7>,
-        part: Option<(&SVector<f64, 7>, &mut Vector12)>,
         force: &mut Vector12,
         tangent: &mut Matrix12,
+        part: impl FnOnce(&SpinMap, &[Matrix3<f64>; 2]),
     ) {
         riser_shared::simd::dispatch(
             #[inline(always)]
@@ -78,10 +83,7 @@ impl CorotatedFrame {
                 self.subtract_frame_spin_variation(&mut k_local, &g, &fa);
                 self.force_to_global(&f_local, force);
                 self.tangent_to_global(&k_local, tangent);
-                if let Some((p, out)) = part {
-                    let fp = b_transpose_times(&g, &spin_force(p, &ti));
-                    self.force_to_global(&fp, out);
-                }
+                part(&g, &ti);
             },
         )
     }
@@ -93,7 +95,7 @@ impl CorotatedFrame {
     ///
     /// (In the CPU's widest vector build, [`riser_shared::simd`].)
     pub(crate) fn write_global_force(&self, local_force: &SVector<f64, 7>, force: &mut Vector12) {
-        self.force_and_part(local_force, None, force);
+        self.force_and_part(local_force, force, |_, _| {});
     }
 
     /// [`Self::write_global_force`] of `local_force` into `force` and of its `part` into
@@ -105,15 +107,19 @@ impl CorotatedFrame {
         force: &mut Vector12,
         part_force: &mut Vector12,
     ) {
-        self.force_and_part(local_force, Some((part, part_force)), force);
+        self.force_and_part(local_force, force, |g, ti| {
+            let fp = b_transpose_times(g, &spin_force(part, ti));
+            self.force_to_global(&fp, part_force);
+        });
     }
 
-    /// The two above.
+    /// The two above (`part` as in [`Self::force_tangent_and_part`]).
+    #[inline(always)]
     fn force_and_part(
         &self,
         local_force: &SVector<f64, 7>,
-        part: Option<(&SVector<f64, 7>, &mut Vector12)>,
         force: &mut Vector12,
+        part: impl FnOnce(&SpinMap, &[Matrix3<f64>; 2]),
     ) {
         riser_shared::simd::dispatch(
             #[inline(always)]
@@ -124,10 +130,7 @@ impl CorotatedFrame {
                 let g = self.spin_coefficients();
                 let f_local = b_transpose_times(&g, &fa);
                 self.force_to_global(&f_local, force);
-                if let Some((p, out)) = part {
-                    let fp = b_transpose_times(&g, &spin_force(p, &ti));
-                    self.force_to_global(&fp, out);
-                }
+                part(&g, &ti);
             },
         )
     }
