@@ -53,9 +53,22 @@ impl CorotatedFrame {
         part_force: &mut Vector12,
     ) {
         self.force_tangent_and_part(local_force, local_tangent, force, tangent, |g, ti| {
-            let fp = b_transpose_times(g, &spin_force(part, ti));
-            self.force_to_global(&fp, part_force);
+            self.part_force_to_global(g, ti, part, part_force)
         });
+    }
+
+    /// The global force of a local force `part` with the frame's spin map `g` and the ends'
+    /// `ti` = T⁻¹, already taken for the whole: `E·Bᵀ·B_aᵀ·part` into `out`.
+    #[inline(always)]
+    fn part_force_to_global(
+        &self,
+        g: &SpinMap,
+        ti: &[Matrix3<f64>; 2],
+        part: &SVector<f64, 7>,
+        out: &mut Vector12,
+    ) {
+        let fp = b_transpose_times(g, &spin_force(part, ti));
+        self.force_to_global(&fp, out);
     }
 
     /// The two above: the pair's force and tangent, then `part(g, ti)` with the frame's
@@ -108,8 +121,7 @@ impl CorotatedFrame {
         part_force: &mut Vector12,
     ) {
         self.force_and_part(local_force, force, |g, ti| {
-            let fp = b_transpose_times(g, &spin_force(part, ti));
-            self.force_to_global(&fp, part_force);
+            self.part_force_to_global(g, ti, part, part_force)
         });
     }
 
