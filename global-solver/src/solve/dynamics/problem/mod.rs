@@ -291,6 +291,8 @@ struct Work {
     scaled_mass: Vec<crate::fem::element::Matrix12>,
     scaled_mass_factor: Option<f64>,
     inertia: Vec<f64>,
+    /// M·a_n and C·v_n at the start of the step (generalised-α's constant part).
+    start_forces: [Vec<f64>; 2],
     /// `f_int − f_ext` of the last evaluation.
     static_residual: Vec<f64>,
     factorisation: LineFactorisation,

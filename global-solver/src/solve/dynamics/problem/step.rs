@@ -28,10 +28,11 @@ impl DynamicProblem<'_> {
         p.clear();
         p.resize(n, 0.0);
         if c.alpha_m != 0.0 || c.alpha_f != 0.0 {
-            // M·a_n, C·v_n.
-            let mut ma = vec![0.0; n];
+            // M·a_n, C·v_n (every entry written: the buffers are only sized).
+            let [mut ma, mut cv] = std::mem::take(&mut self.work.start_forces);
+            ma.resize(n, 0.0);
+            cv.resize(n, 0.0);
             self.mass_times(&start.acceleration, &mut ma);
-            let mut cv = vec![0.0; n];
             self.damping_force_at_start(&start.velocity, &mut cv);
             let s = 1.0 / (1.0 - c.alpha_f);
             for i in 0..n {
@@ -39,6 +40,7 @@ impl DynamicProblem<'_> {
                     p[i] = s * (c.alpha_m * ma[i] + c.alpha_f * (cv[i] + start.static_residual[i]));
                 }
             }
+            self.work.start_forces = [ma, cv];
         }
         self.step.constant_part = p;
         // Nodes that touched the seabed since the last step get their friction anchor.
