@@ -318,9 +318,9 @@ impl EnergyBalance {
             Kind::SeabedNormal,
             Kind::SeabedFriction,
             Kind::EndSprings,
-            Kind::Internal,
         ]
         .map(work);
+        let internal = work(Kind::Internal);
         let t = &mut self.totals;
         t.gravity_work_j += w[0];
         t.buoyancy_work_j += w[1];
@@ -328,8 +328,8 @@ impl EnergyBalance {
         t.seabed_normal_work_j += w[3];
         t.seabed_friction_work_j += w[4];
         t.end_spring_work_j += w[5];
-        t.internal_work_j += w[6];
-        t.hydrodynamic_work_j += w[6] + load - w[..6].iter().sum::<f64>();
+        t.internal_work_j += internal;
+        t.hydrodynamic_work_j += internal + load - w.iter().sum::<f64>();
     }
 
     /// The bending hysteresis dissipated since the last recorded state.

@@ -101,9 +101,10 @@ impl ForcesByKind {
     }
 
     /// Evaluate every kind at `config` and time `time_s` of `p` (its committed history: call
-    /// after the step converged), with the evaluation `a` at `config` (the last of the step's Newton iterations: its internal
-    /// and seabed forces are taken as they are, no second pass over the elements or the
-    /// seabed) and the harmonic forces `harmonic` of the run.
+    /// after the step converged), with the evaluation `a` at `config` (the last of the
+    /// step's Newton iterations: its internal and seabed forces are taken as they are, no
+    /// second pass over the elements or the seabed) and the harmonic forces `harmonic` of
+    /// the run.
     pub(crate) fn evaluate(
         &mut self,
         p: &DynamicProblem<'_>,
