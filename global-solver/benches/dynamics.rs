@@ -96,8 +96,32 @@ fn irregular_sea_riser(elements: usize, duration_s: f64) -> Model {
 }
 
 /// (wall s, ms per step, iterations per step, real-time factor, steps).
-fn run(elements: usize, duration_s: f64) -> (f64, f64, f64, f64, u64) {
+fn run(elements: usize, duration_s: f64) -> Figures {
     run_model(riser(elements, duration_s), elements)
+}
+
+/// What a benchmark run prints (from its `summary.json`).
+struct Figures {
+    wall_s: f64,
+    ms_per_step: f64,
+    iterations_per_step: f64,
+    /// Evaluations with the iteration matrix (each factorised) and of the residual alone,
+    /// per step.
+    tangents_per_step: f64,
+    residual_only_per_step: f64,
+    real_time_factor: f64,
+    steps: u64,
+}
+
+impl Figures {
+    /// The solver's effort per step, for the printed lines.
+    fn effort(&self) -> String {
+        format!(
+            "{:.2} Newton iterations per step ({:.2} evaluations with the tangent, {:.2} \
+             residual-only)",
+            self.iterations_per_step, self.tangents_per_step, self.residual_only_per_step
+        )
+    }
 }
 
 /// The result files, and the wall time of the statics.
@@ -126,7 +150,7 @@ impl Observer for Timed {
     }
 }
 
-fn run_model(model: Model, elements: usize) -> (f64, f64, f64, f64, u64) {
+fn run_model(model: Model, elements: usize) -> Figures {
     let analysis =
         global_solver::resolve(model, std::path::Path::new("")).expect("benchmark model");
     let dir = tempfile::tempdir().expect("temporary directory");
@@ -155,46 +179,57 @@ fn run_model(model: Model, elements: usize) -> (f64, f64, f64, f64, u64) {
             .map(|e| e.value)
             .unwrap_or(f64::NAN)
     );
-    (
-        s.wall_time_s,
-        s.wall_time_per_step_ms,
-        s.newton_iterations_per_step,
-        s.real_time_factor,
-        s.steps,
-    )
+    Figures {
+        wall_s: s.wall_time_s,
+        ms_per_step: s.wall_time_per_step_ms,
+        iterations_per_step: s.newton_iterations_per_step,
+        tangents_per_step: s.tangent_evaluations_per_step,
+        residual_only_per_step: s.residual_only_evaluations_per_step,
+        real_time_factor: s.real_time_factor,
+        steps: s.steps,
+    }
 }
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let duration = if quick { 600.0 } else { 10_800.0 };
     println!("3-hour riser benchmark ({duration} s simulated, Δt = 0.1 s, 200 elements):");
-    let (wall, per_step, iterations, rtf, steps) = run(200, duration);
+    let linear = run(200, duration);
     println!(
-        "  steps {steps}, wall {wall:.2} s, {per_step:.3} ms per step, {iterations:.2} Newton \
-         iterations per step, {rtf:.0}× real time"
+        "  steps {}, wall {:.2} s, {:.3} ms per step, {}, {:.0}× real time",
+        linear.steps,
+        linear.wall_s,
+        linear.ms_per_step,
+        linear.effort(),
+        linear.real_time_factor
     );
-    let (h_wall, h_per_step, h_iterations, h_rtf, _) =
-        run_model(hysteretic_riser(200, duration), 200);
+    let h = run_model(hysteretic_riser(200, duration), 200);
     println!(
-        "  hysteretic bending (seed table, 10 MPa; same model and Δt): wall {h_wall:.2} s, \
-         {h_per_step:.3} ms per step ({:.2}× linear), {h_iterations:.2} Newton iterations per \
-         step, {h_rtf:.0}× real time",
-        h_per_step / per_step
+        "  hysteretic bending (seed table, 10 MPa; same model and Δt): wall {:.2} s, {:.3} ms \
+         per step ({:.2}× linear), {}, {:.0}× real time",
+        h.wall_s,
+        h.ms_per_step,
+        h.ms_per_step / linear.ms_per_step,
+        h.effort(),
+        h.real_time_factor
     );
-    let (w_wall, w_per_step, w_iterations, w_rtf, _) =
-        run_model(irregular_sea_riser(200, duration), 200);
+    let w = run_model(irregular_sea_riser(200, duration), 200);
     println!(
         "  irregular sea + current (JONSWAP Hs 5 m, Tp 11 s, 100 components; current 1.0 → \
-         0.3 m/s; same model and Δt): wall {w_wall:.2} s, {w_per_step:.3} ms per step \
-         ({:.2}× still water), {w_iterations:.2} Newton iterations per step, {w_rtf:.0}× real \
-         time",
-        w_per_step / per_step
+         0.3 m/s; same model and Δt): wall {:.2} s, {:.3} ms per step ({:.2}× still water), \
+         {}, {:.0}× real time",
+        w.wall_s,
+        w.ms_per_step,
+        w.ms_per_step / linear.ms_per_step,
+        w.effort(),
+        w.real_time_factor
     );
     println!("time per step against the number of elements (60 s runs):");
     println!("  elements  ms_per_step  iterations_per_step  ms_per_iteration");
     let mut points = Vec::new();
     for n in [100usize, 200, 400, 800] {
-        let (_, ms, it, _, _) = run(n, 60.0);
+        let f = run(n, 60.0);
+        let (ms, it) = (f.ms_per_step, f.iterations_per_step);
         println!("  {n:>8}  {ms:>11.3}  {it:>19.2}  {:>16.3}", ms / it);
         points.push((n as f64, ms / it));
     }

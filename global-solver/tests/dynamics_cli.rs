@@ -114,6 +114,25 @@ fn run_writes_time_histories_envelopes_plots_and_summary() {
     assert!((d["simulated_time_s"].as_f64().unwrap() - 10.0).abs() < 1e-9);
     assert!(d["wall_time_s"].as_f64().unwrap() > 0.0);
     assert!(d["newton_iterations"].as_u64().unwrap() >= 1000);
+    // The solver's effort: every (sub)step's solve starts with an evaluation with its
+    // tangent, and every Newton iteration evaluates one new iterate; the start state is
+    // evaluated once more, without its tangent.
+    let per_step = |k: &str| d[k].as_f64().unwrap_or_else(|| panic!("{k}")) * 1000.0;
+    let (tangents, residual_only) = (
+        per_step("tangent_evaluations_per_step").round(),
+        per_step("residual_only_evaluations_per_step").round(),
+    );
+    let substeps = d["substeps"].as_f64().unwrap();
+    let iterations = d["newton_iterations"].as_f64().unwrap();
+    assert!(
+        tangents >= substeps,
+        "{tangents} tangents, {substeps} substeps"
+    );
+    assert!(residual_only >= 1.0, "the start state's evaluation");
+    assert!(
+        tangents + residual_only >= 1.0 + substeps + iterations,
+        "{tangents} + {residual_only} evaluations, {substeps} substeps, {iterations} iterations"
+    );
     let m = &d["max_bending_moment_nm"];
     assert_eq!(m["arc_length_m"], 0.0, "largest moment at the root");
     let max_m = erows.iter().map(|r| r[5]).fold(0.0, f64::max);

@@ -51,6 +51,13 @@ pub struct DynamicsSummary {
     pub wall_time_s: f64,
     pub newton_iterations: u64,
     pub newton_iterations_per_step: f64,
+    /// Evaluations of the step equations with their iteration matrix (each followed by a
+    /// factorisation), per nominal step; every evaluation counted, the failed attempts'
+    /// too.
+    pub tangent_evaluations_per_step: f64,
+    /// Evaluations of the residual alone (the probes, the chord steps' iterates, the
+    /// converged iterates' checks, the line searches), per nominal step.
+    pub residual_only_evaluations_per_step: f64,
     pub wall_time_per_step_ms: f64,
     /// Simulated time / wall time.
     pub real_time_factor: f64,
@@ -174,6 +181,8 @@ pub fn finish_dynamics(
         wall_time_s: wall,
         newton_iterations: stats.newton_iterations,
         newton_iterations_per_step: stats.newton_iterations as f64 / steps,
+        tangent_evaluations_per_step: stats.evaluations.with_tangent as f64 / steps,
+        residual_only_evaluations_per_step: stats.evaluations.residual_only as f64 / steps,
         wall_time_per_step_ms: 1e3 * wall / steps,
         real_time_factor: if wall > 0.0 {
             stats.simulated_time_s / wall

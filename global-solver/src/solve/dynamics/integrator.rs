@@ -86,6 +86,9 @@ pub struct RunStatistics {
     /// Largest Newton iteration count of a (sub)step.
     pub max_iterations: u32,
     pub simulated_time_s: f64,
+    /// The problem's evaluations with and without the iteration matrix, the start state's
+    /// and the failed attempts' included.
+    pub evaluations: super::EvaluationCounts,
 }
 
 /// Why the run stopped early.
@@ -137,6 +140,7 @@ pub fn run(
         crate::fem::evaluation::Want::Residual,
     );
     problem.abandon_step();
+    stats.evaluations = problem.evaluation_counts();
     let mut current = start;
     let view = StepView {
         step: 0,
@@ -153,7 +157,7 @@ pub fn run(
     let mut control = StepControl::default();
     for step in 1..=settings.steps {
         let target = t0 + settings.grid.time_s(step);
-        match advance(
+        let advanced = advance(
             problem,
             &mut current,
             target,
@@ -163,9 +167,10 @@ pub fn run(
             &mut work,
             &mut stats,
             observers,
-        ) {
-            Ok(()) => {}
-            Err(f) => return (stats, current, Err(RunError::NotConverged(f))),
+        );
+        stats.evaluations = problem.evaluation_counts();
+        if let Err(f) = advanced {
+            return (stats, current, Err(RunError::NotConverged(f)));
         }
         stats.steps = step;
         stats.simulated_time_s = current.time_s;

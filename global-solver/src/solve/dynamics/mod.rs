@@ -41,5 +41,5 @@ pub(crate) mod work_by_kind;
 pub use integrator::{
     run, DynamicsFailure, LoopSettings, RunError, RunStatistics, StepObserver, StepView,
 };
-pub use problem::{DynamicProblem, StepState};
+pub use problem::{DynamicProblem, EvaluationCounts, StepState};
 pub use scheme::{Coefficients, Scheme};

@@ -266,6 +266,18 @@ pub struct DynamicProblem<'a> {
     pub wave_surface: Option<crate::loads::hydro::SeaState>,
     step: Step,
     work: Work,
+    evaluations: EvaluationCounts,
+}
+
+/// How many times a [`DynamicProblem`] was evaluated since it was built, with its iteration
+/// matrix and without it (every evaluation: the start state's, the Newton iterates', the
+/// line searches', and those of the attempts a failed step undid). The cost of a run is
+/// about one tangent evaluation plus its factorisation per `with_tangent` and ≈ 0.44 of
+/// that per `residual_only` (BENCHMARKS.md, session 11).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct EvaluationCounts {
+    pub with_tangent: u64,
+    pub residual_only: u64,
 }
 
 /// Data of the step being solved.
@@ -357,7 +369,13 @@ impl<'a> DynamicProblem<'a> {
             wave_surface: None,
             step: Step::default(),
             work: Work::default(),
+            evaluations: EvaluationCounts::default(),
         }
+    }
+
+    /// The evaluations so far ([`EvaluationCounts`]).
+    pub fn evaluation_counts(&self) -> EvaluationCounts {
+        self.evaluations
     }
 
     fn ndof(&self) -> usize {

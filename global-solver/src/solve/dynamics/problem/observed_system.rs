@@ -1,7 +1,7 @@
 //! Test support: the dynamic problem as a [`NewtonSystem`] with its Newton options switched
 //! and its evaluations counted, for the tests that compare Newton variants on it.
 
-use super::DynamicProblem;
+use super::{DynamicProblem, EvaluationCounts};
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::Configuration;
 use crate::fem::evaluation::Want;
@@ -10,26 +10,36 @@ use crate::solve::statics::newton::{LoadScale, NewtonScratch};
 use crate::solve::statics::NewtonSystem;
 
 /// `problem` with every tangent evaluated (`always_full`: Newton before the residual-only
-/// evaluations) or as Newton asks, with or without its chord steps, counting the
-/// residual-only and the tangent evaluations.
+/// evaluations) or as Newton asks, with or without its chord steps; its residual-only and
+/// tangent evaluations since it was wrapped are the problem's own counts
+/// ([`DynamicProblem::evaluation_counts`]).
 pub(super) struct Observed<'p, 'a> {
     pub problem: &'p mut DynamicProblem<'a>,
     pub always_full: bool,
     pub chord_steps: bool,
-    pub residual_only: usize,
-    pub tangents: usize,
+    before: EvaluationCounts,
 }
 
 impl<'p, 'a> Observed<'p, 'a> {
     /// `problem` as Newton uses it, chord steps off unless asked.
     pub fn new(problem: &'p mut DynamicProblem<'a>) -> Self {
+        let before = problem.evaluation_counts();
         Observed {
             problem,
             always_full: false,
             chord_steps: false,
-            residual_only: 0,
-            tangents: 0,
+            before,
         }
+    }
+
+    /// Residual-only evaluations since the problem was wrapped.
+    pub fn residual_only(&self) -> u64 {
+        self.problem.evaluation_counts().residual_only - self.before.residual_only
+    }
+
+    /// Evaluations with the tangent since the problem was wrapped.
+    pub fn tangents(&self) -> u64 {
+        self.problem.evaluation_counts().with_tangent - self.before.with_tangent
     }
 }
 
@@ -40,8 +50,6 @@ impl NewtonSystem for Observed<'_, '_> {
         } else {
             want
         };
-        self.residual_only += usize::from(want == Want::Residual);
-        self.tangents += usize::from(want == Want::Tangent);
         self.problem.evaluate_for(config, out, want);
     }
     fn constrained(&self) -> &[bool] {

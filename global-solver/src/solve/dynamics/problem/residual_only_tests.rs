@@ -132,7 +132,7 @@ fn residual_only_evaluations_change_no_residual_iterate_or_iteration_count() {
         // Newton with and without the residual-only evaluations.
         let mut l = Observed::new(&mut lazy);
         let ol = solve(&mut l, &mut c_lazy, &settings, &mut w_lazy).expect("lazy step");
-        residual_only += l.residual_only;
+        residual_only += l.residual_only();
         let mut f = Observed::new(&mut full);
         f.always_full = true;
         let of = solve(&mut f, &mut c_full, &settings, &mut w_full).expect("full step");

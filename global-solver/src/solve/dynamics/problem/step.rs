@@ -330,6 +330,11 @@ impl NewtonSystem for DynamicProblem<'_> {
     /// The step's residual (module documentation of the parent) and, as `want` asks, its
     /// iteration matrix `K + c_d·C + c_m·M`.
     fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
+        let counts = &mut self.evaluations;
+        match want {
+            Want::Tangent => counts.with_tangent += 1,
+            Want::Residual => counts.residual_only += 1,
+        }
         if want == Want::Tangent {
             // The configuration of the tangent the next correction factorises (the
             // linearisation of a chord step, [`Self::correct_step_chord_lengths`]).

@@ -128,7 +128,7 @@ fn step_correction_saves_iterations_and_ends_at_the_same_state() {
 /// The riser above stepped `steps` times side by side with and without chord steps and
 /// probes ([`Observed::chord_steps`]): the largest distance between the two runs' end
 /// positions over the steps (m), and the tangent evaluations of each run.
-fn side_by_side(steps: usize) -> (f64, [usize; 2]) {
+fn side_by_side(steps: usize) -> (f64, [u64; 2]) {
     let a = analysis(200);
     let statics = crate::solve::statics::run_statics(&a, |_| {});
     assert!(statics.converged(), "statics: {:?}", statics.failure);
@@ -154,7 +154,7 @@ fn side_by_side(steps: usize) -> (f64, [usize; 2]) {
             system.chord_steps = k == 0;
             solve(&mut system, &mut configs[k], &settings, &mut work)
                 .unwrap_or_else(|e| panic!("step {step}: {e}"));
-            tangents[k] += system.tangents;
+            tangents[k] += system.tangents();
             states[k] = p.finish_step(&configs[k]);
         }
         let gap = configs[0]
