@@ -276,7 +276,9 @@ pub struct DynamicProblem<'a> {
 /// that per `residual_only` (BENCHMARKS.md, session 11).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct EvaluationCounts {
+    /// Evaluations with the iteration matrix ([`Want::Tangent`]).
     pub with_tangent: u64,
+    /// Evaluations of the residual alone ([`Want::Residual`]).
     pub residual_only: u64,
 }
 
