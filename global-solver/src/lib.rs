@@ -125,8 +125,8 @@ pub mod dynamics {
     pub use crate::solve::dynamics::scheme::linear_sdof_step;
     pub use crate::solve::dynamics::setup::{dynamic_problem, loop_settings, static_problem};
     pub use crate::solve::dynamics::{
-        run, Coefficients, DynamicProblem, LoopSettings, RunError, RunStatistics, Scheme,
-        StepObserver, StepState, StepView,
+        run, Coefficients, DynamicProblem, EvaluationCounts, LoopSettings, RunError, RunStatistics,
+        Scheme, StepObserver, StepState, StepView,
     };
 
     /// The consistent mass matrix of the element (`solve/dynamics/consistent_mass.rs`).
