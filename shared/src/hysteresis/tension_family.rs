@@ -124,6 +124,7 @@ pub struct TensionBracket {
 impl TensionBracket {
     /// The bracket of `tension_n` in the increasing `tensions_n` (non-empty). A NaN tension
     /// gives `w = NaN`, so that the response is NaN rather than a silent fallback.
+    #[inline]
     pub fn locate(tensions_n: &[f64], tension_n: f64) -> Self {
         let last = tensions_n.len() - 1;
         if tension_n.is_nan() {
@@ -165,6 +166,7 @@ impl TensionBracket {
     /// The bracket of `tension_n` with the C¹ weight of the bending laws, `w =`
     /// [`blended_weight`]`(u)`, u = (T − T_lo)/(T_hi − T_lo), and the weight's derivatives
     /// `(dw/dT, d²w/dT²)` (zero outside the tabulated range, NaN for a NaN tension).
+    #[inline]
     pub fn locate_blended(tensions_n: &[f64], tension_n: f64) -> (Self, f64, f64) {
         let b = Self::locate(tensions_n, tension_n);
         if b.w.is_nan() {
@@ -193,6 +195,7 @@ pub const TENSION_BLEND_FRACTION: f64 = 0.1;
 /// line at T ≈ T_min (laid on the seabed, the lowest tabulated tension 0) cannot reach
 /// equilibrium: the seed hysteretic free hang stalled at a 4.2 N out-of-balance flipping
 /// between the two sides of T = 0. The C¹ weight makes the axial force continuous.
+#[inline]
 pub fn blended_weight(u: f64) -> (f64, f64, f64) {
     let d = TENSION_BLEND_FRACTION;
     let c = 1.0 / (1.0 - d);
