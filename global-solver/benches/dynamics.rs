@@ -108,6 +108,10 @@ struct Figures {
     /// Evaluations with the iteration matrix (each factorised) and of the residual alone,
     /// per step.
     tangents_per_step: f64,
+    /// Of those, refreshed where an element's tangent went stale, and the share of the
+    /// elements recomputed per refresh.
+    refreshed_per_step: f64,
+    refreshed_element_fraction: f64,
     residual_only_per_step: f64,
     real_time_factor: f64,
     steps: u64,
@@ -116,9 +120,18 @@ struct Figures {
 impl Figures {
     /// The solver's effort per step, for the printed lines.
     fn effort(&self) -> String {
+        let refreshed = if self.refreshed_per_step > 0.0 {
+            format!(
+                " of which {:.2} refreshed, {:.1} % of the elements each",
+                self.refreshed_per_step,
+                100.0 * self.refreshed_element_fraction
+            )
+        } else {
+            String::new()
+        };
         format!(
-            "{:.2} Newton iterations per step ({:.2} evaluations with the tangent, {:.2} \
-             residual-only)",
+            "{:.2} Newton iterations per step ({:.2} evaluations with the tangent{refreshed}, \
+             {:.2} residual-only)",
             self.iterations_per_step, self.tangents_per_step, self.residual_only_per_step
         )
     }
@@ -184,6 +197,8 @@ fn run_model(model: Model, elements: usize) -> Figures {
         ms_per_step: s.wall_time_per_step_ms,
         iterations_per_step: s.newton_iterations_per_step,
         tangents_per_step: s.tangent_evaluations_per_step,
+        refreshed_per_step: s.refreshed_tangent_evaluations_per_step,
+        refreshed_element_fraction: s.refreshed_element_fraction,
         residual_only_per_step: s.residual_only_evaluations_per_step,
         real_time_factor: s.real_time_factor,
         steps: s.steps,

@@ -129,6 +129,9 @@ fn run_writes_time_histories_envelopes_plots_and_summary() {
         "{tangents} tangents, {substeps} substeps"
     );
     assert!(residual_only >= 1.0, "the start state's evaluation");
+    // A linear bending law: no iteration matrix refreshed element by element.
+    assert_eq!(d["refreshed_tangent_evaluations_per_step"], 0.0);
+    assert_eq!(d["refreshed_element_fraction"], 0.0);
     assert!(
         tangents + residual_only >= 1.0 + substeps + iterations,
         "{tangents} + {residual_only} evaluations, {substeps} substeps, {iterations} iterations"
@@ -342,4 +345,41 @@ fn envelope_and_extremes_cover_the_statistics_window_only() {
     let out = bin().arg("check").arg(&p).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("dynamics.statistics_from_s"));
+}
+
+/// The hysteretic `pure-vibration` example refreshes its later iteration matrices of a step
+/// where an element's tangent went stale (README, "Dynamics"): some of the evaluations with
+/// the tangent are refreshed ones, each recomputing a share of the elements in (0, 1).
+#[test]
+fn hysteretic_run_refreshes_its_iteration_matrices() {
+    let dir = tempfile::tempdir().unwrap();
+    let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/models/pure-vibration.json");
+    let out = bin()
+        .args(["run", "-q", "--plots", "none"])
+        .arg(&model)
+        .arg("--out")
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let s: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())
+            .unwrap();
+    let d = &s["dynamics"];
+    assert_eq!(d["converged"], true);
+    let num = |k: &str| d[k].as_f64().unwrap_or_else(|| panic!("{k}"));
+    let (tangents, refreshed) = (
+        num("tangent_evaluations_per_step"),
+        num("refreshed_tangent_evaluations_per_step"),
+    );
+    assert!(
+        refreshed > 0.0 && refreshed < tangents,
+        "{refreshed} of {tangents}"
+    );
+    assert!(
+        tangents - refreshed >= 1.0,
+        "a full tangent per step at least"
+    );
+    let fraction = num("refreshed_element_fraction");
+    assert!(fraction > 0.0 && fraction < 1.0, "{fraction}");
 }

@@ -3,10 +3,13 @@
 //! node by node, so the half-bandwidth is 11 and the cost is linear in the number of elements).
 
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
-use crate::fem::element::{element_response_with, ElementResponse, LocalForce, SectionForces};
+use crate::fem::element::{
+    element_response_refreshed, element_response_with, ElementResponse, LocalForce, SectionForces,
+};
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::fem::state::{ElementState, LineState, NodeState, StateStore};
+use crate::fem::tangent_refresh::{KeptTangent, TangentPass};
 use crate::loads::seabed::{
     assemble_line_seabed, FrictionAnchor, NodeDofs, SeabedAssembly, SeabedScratch,
 };
@@ -144,7 +147,7 @@ pub fn assemble_for(
 ) {
     let no_local_forces = &[];
     assemble_with_local_forces(
-        want,
+        (want, TangentPass::Full),
         line,
         config,
         state,
@@ -160,10 +163,13 @@ pub fn assemble_for(
 /// transformed with the element's elastic force ([`element_response_with`]). It enters the
 /// residual and the tangent; `internal_force` and the force scales stay the elastic forces'
 /// (the extra force's own nodal force, [`ElementResponse::extra_force`], taken back out and
-/// summed into `out.extra_force`).
+/// summed into `out.extra_force`). `pass` says whether the elements' tangents are kept, or
+/// refreshed where stale in an otherwise residual-only assembly
+/// ([`crate::fem::tangent_refresh`]; `want` is then [`Want::Residual`]); a pass that keeps
+/// tangents runs the element loop serially.
 #[allow(clippy::too_many_arguments)] // the assembly's inputs, each one thing
 pub(crate) fn assemble_with_local_forces(
-    want: Want,
+    (want, pass): (Want, TangentPass<'_>),
     line: &LineModel,
     config: &Configuration,
     state: &mut LineState,
@@ -192,8 +198,14 @@ pub(crate) fn assemble_with_local_forces(
     out.frames.clear();
     out.chord_length_m.clear();
     let mut scales = Scales::default();
-    let parallel = line.elements.len() >= PARALLEL_MIN_ELEMENTS && rayon::current_num_threads() > 1;
-    add_elements(line, config, state, loads, parallel, want, out, &mut scales);
+    let parallel = !pass.keeps()
+        && line.elements.len() >= PARALLEL_MIN_ELEMENTS
+        && rayon::current_num_threads() > 1;
+    if parallel {
+        add_elements_in_parallel(line, config, state, loads, want, out, &mut scales);
+    } else {
+        add_elements(line, config, state, loads, (want, pass), out, &mut scales);
+    }
     add_point_loads(line, point_load_factors, &mut out.residual, &mut scales);
     add_supports(line, config, want, out);
     add_seabed(line, config, state, want, out, &mut scales.force_n);
@@ -202,52 +214,75 @@ pub(crate) fn assemble_with_local_forces(
 }
 
 /// Every element's internal force and (as `want` asks) tangent and its distributed loads,
-/// element by element (the responses of a chunk of elements computed in parallel when
-/// `parallel`).
-#[allow(clippy::too_many_arguments)] // the assembly's inputs, each one thing
+/// element by element; the elements' tangents kept or refreshed as `pass` says.
 fn add_elements(
     line: &LineModel,
     config: &Configuration,
     state: &mut LineState,
     (loads, extra): ElementTerms,
-    parallel: bool,
+    (want, mut pass): (Want, TangentPass<'_>),
+    out: &mut Assembly,
+    scales: &mut Scales,
+) {
+    let elements = &mut state.elements;
+    if let TangentPass::Keep(kept) = &mut pass {
+        kept.clear();
+    }
+    // One response, overwritten by every element (none built, zeroed and moved per
+    // element).
+    let mut r = ElementResponse::blank();
+    for (ei, (committed, trial)) in elements
+        .committed
+        .iter()
+        .zip(elements.trial.iter_mut())
+        .enumerate()
+    {
+        let nodes = line.element_nodes(config, ei);
+        let states = (&committed.sections, &mut trial.sections);
+        let props = &line.elements[ei].local;
+        match &mut pass {
+            TangentPass::Full => {
+                element_response_with(&nodes, props, states, want, extra.of(ei), &mut r)
+            }
+            TangentPass::Keep(kept) => {
+                element_response_with(&nodes, props, states, want, extra.of(ei), &mut r);
+                kept.push(KeptTangent::of(&r));
+            }
+            TangentPass::Refresh { kept, matrix } => {
+                let element = kept.of_mut(ei);
+                if let Some(change) =
+                    element_response_refreshed(&nodes, props, states, extra.of(ei), element, &mut r)
+                {
+                    matrix.add_element(line.mesh.elements[ei].nodes, &change);
+                    kept.count_refreshed();
+                }
+            }
+        }
+        add_element(
+            line,
+            config,
+            (loads, extra.of(ei)),
+            ei,
+            &r,
+            want,
+            out,
+            scales,
+        );
+    }
+}
+
+/// [`add_elements`] with the responses of a chunk of elements computed in parallel, then
+/// added to the system in element order (every element's tangent from scratch).
+fn add_elements_in_parallel(
+    line: &LineModel,
+    config: &Configuration,
+    state: &mut LineState,
+    (loads, extra): ElementTerms,
     want: Want,
     out: &mut Assembly,
     scales: &mut Scales,
 ) {
     let elements = &mut state.elements;
-    if !parallel {
-        // One response, overwritten by every element (none built, zeroed and moved per
-        // element).
-        let mut r = ElementResponse::blank();
-        for (ei, (committed, trial)) in elements
-            .committed
-            .iter()
-            .zip(elements.trial.iter_mut())
-            .enumerate()
-        {
-            let nodes = line.element_nodes(config, ei);
-            element_response_with(
-                &nodes,
-                &line.elements[ei].local,
-                (&committed.sections, &mut trial.sections),
-                want,
-                extra.of(ei),
-                &mut r,
-            );
-            add_element(
-                line,
-                config,
-                (loads, extra.of(ei)),
-                ei,
-                &r,
-                want,
-                out,
-                scales,
-            );
-        }
-        return;
-    }
     let mut buffer = std::mem::take(&mut out.element_buffer.0);
     let n = line.elements.len();
     for start in (0..n).step_by(PARALLEL_CHUNK) {
@@ -576,59 +611,4 @@ impl SeabedAssembly for SeabedSink<'_> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::fem::test_models::deformed_catenary;
-    use crate::loads::Weight;
-
-    /// Assembly in a rayon pool of `threads` threads: residual, tangent rows and section
-    /// forces as bit patterns.
-    fn assembled_bits(line: &LineModel, config: &Configuration, threads: usize) -> Vec<u64> {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .expect("pool");
-        pool.install(|| {
-            let mut state = LineState::new(line.node_count(), line.elements.len());
-            let mut out = Assembly::new(line);
-            let weight = Weight {
-                factor: 1.0,
-                buoyancy: true,
-            };
-            let factors = vec![1.0; line.point_loads.len()];
-            assemble(line, config, &mut state, &factors, &[&weight], &mut out);
-            let mut bits: Vec<u64> = out.residual.iter().map(|x| x.to_bits()).collect();
-            let n = out.tangent.size();
-            for i in 0..n {
-                let lo = i.saturating_sub(HALF_BANDWIDTH);
-                let hi = (i + HALF_BANDWIDTH).min(n - 1);
-                bits.extend((lo..=hi).map(|j| out.tangent.get(i, j).to_bits()));
-            }
-            for s in &out.sections {
-                bits.push(s.effective_tension_n.to_bits());
-                bits.extend(s.moment_nm.iter().flatten().map(|x| x.to_bits()));
-            }
-            bits.push(out.force_scale_n.to_bits());
-            bits.push(out.moment_scale_nm.to_bits());
-            bits
-        })
-    }
-
-    /// Issue 18: the parallel assembly of a 5 000-element line (above
-    /// [`PARALLEL_MIN_ELEMENTS`], 10 chunks) is bit-identical to the serial one (one thread)
-    /// with 2 and 4 threads.
-    #[test]
-    fn parallel_assembly_is_bit_identical_to_serial() {
-        let (line, config) = deformed_catenary(5_000, 1e-3);
-        assert!(line.elements.len() >= PARALLEL_MIN_ELEMENTS);
-        let serial = assembled_bits(&line, &config, 1);
-        // The deformed state loads the elements (not a trivially zero system).
-        assert!(f64::from_bits(serial[serial.len() - 1]) > 0.0);
-        for threads in [2, 4] {
-            let parallel = assembled_bits(&line, &config, threads);
-            assert_eq!(serial.len(), parallel.len());
-            let differing = serial.iter().zip(&parallel).filter(|(a, b)| a != b).count();
-            assert_eq!(differing, 0, "{threads} threads: {differing} values differ");
-        }
-    }
-}
+mod tests;

@@ -26,6 +26,7 @@ use crate::fem::evaluation::Want;
 use crate::fem::rotation::{inverse_tangent, log_map, quaternion_of_rotation, unit};
 use crate::fem::section_law::SectionState;
 use crate::fem::state::GAUSS_POINTS;
+use crate::fem::tangent_refresh::KeptTangent;
 use nalgebra::{Matrix3, SMatrix, SVector, UnitQuaternion, Vector3};
 
 pub type Vector12 = SVector<f64, 12>;
@@ -210,6 +211,52 @@ pub(crate) fn element_response_with(
     local_response_into(props, &dl, (committed, trial), want, &mut r.local);
     r.frame = frame.kin.rr;
     r.current_length_m = frame.kin.ln;
+    write_global(&frame, want, extra, r);
+}
+
+/// [`element_response_with`] in an evaluation that refreshes the iteration matrix where it
+/// went stale ([`crate::fem::tangent_refresh`]): the local response with its tangent, then
+/// the global force, and the global tangent only when `kept` is stale for the element now.
+/// Then it returns the change of the element's global tangent against `kept` and keeps the
+/// new one; otherwise `None` (and `r.tangent` is not written).
+pub(crate) fn element_response_refreshed(
+    nodes: &ElementNodes,
+    props: &LocalProperties,
+    (committed, trial): (
+        &[SectionState; GAUSS_POINTS],
+        &mut [SectionState; GAUSS_POINTS],
+    ),
+    extra: Option<&LocalForce>,
+    kept: &mut KeptTangent,
+    r: &mut ElementResponse,
+) -> Option<Matrix12> {
+    let frame = match extra {
+        Some(x) => x.frame,
+        None => CorotatedFrame::new(nodes),
+    };
+    let dl = frame.deformations(props.length_m);
+    local_response_into(props, &dl, (committed, trial), Want::Tangent, &mut r.local);
+    r.frame = frame.kin.rr;
+    r.current_length_m = frame.kin.ln;
+    let stale = kept.is_stale(&r.local.tangent, &r.frame, r.local.force[0], props.length_m);
+    let want = if stale { Want::Tangent } else { Want::Residual };
+    write_global(&frame, want, extra, r);
+    stale.then(|| {
+        let change = r.tangent - kept.global;
+        *kept = KeptTangent::of(r);
+        change
+    })
+}
+
+/// The global force (and the tangent when `want` asks for it) of the local response in
+/// `r.local` with the `extra` local force, through `frame`, into `r`.
+#[inline]
+fn write_global(
+    frame: &CorotatedFrame,
+    want: Want,
+    extra: Option<&LocalForce>,
+    r: &mut ElementResponse,
+) {
     match (want, extra) {
         (Want::Tangent, None) => frame.write_global_force_and_tangent(
             &r.local.force,

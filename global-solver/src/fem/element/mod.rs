@@ -9,7 +9,7 @@ pub(crate) mod spin_map;
 pub use corotational::{
     element_response, CorotatedFrame, ElementNodes, ElementResponse, Matrix12, Vector12,
 };
-pub(crate) use corotational::{element_response_with, LocalForce};
+pub(crate) use corotational::{element_response_refreshed, element_response_with, LocalForce};
 pub use local::{LocalProperties, GAUSS_XI};
 
 use nalgebra::Vector3;

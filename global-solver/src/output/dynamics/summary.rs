@@ -55,6 +55,13 @@ pub struct DynamicsSummary {
     /// factorisation), per nominal step; every evaluation counted, the failed attempts'
     /// too.
     pub tangent_evaluations_per_step: f64,
+    /// Of those, the evaluations whose iteration matrix was the step's first refreshed where
+    /// an element's tangent went stale (hysteretic section laws; README, "Dynamics"), per
+    /// nominal step.
+    pub refreshed_tangent_evaluations_per_step: f64,
+    /// The share of the line's elements whose tangent a refreshed evaluation recomputed, on
+    /// average (0 without refreshed evaluations).
+    pub refreshed_element_fraction: f64,
     /// Evaluations of the residual alone (the probes, the chord steps' iterates, the
     /// converged iterates' checks, the line searches), per nominal step.
     pub residual_only_evaluations_per_step: f64,
@@ -163,6 +170,7 @@ pub fn finish_dynamics(
     }
     files.extend(vtk_files);
     let steps = stats.steps.max(1) as f64;
+    let ev = &stats.evaluations;
     let (name, rho) = match outcome.scheme {
         Scheme::Newmark { .. } => ("newmark", None),
         Scheme::GeneralisedAlpha { rho_infinity } => ("generalised_alpha", Some(rho_infinity)),
@@ -181,7 +189,9 @@ pub fn finish_dynamics(
         wall_time_s: wall,
         newton_iterations: stats.newton_iterations,
         newton_iterations_per_step: stats.newton_iterations as f64 / steps,
-        tangent_evaluations_per_step: stats.evaluations.with_tangent as f64 / steps,
+        tangent_evaluations_per_step: (ev.with_tangent + ev.with_refreshed_tangent) as f64 / steps,
+        refreshed_tangent_evaluations_per_step: ev.with_refreshed_tangent as f64 / steps,
+        refreshed_element_fraction: ev.refreshed_element_fraction(),
         residual_only_evaluations_per_step: stats.evaluations.residual_only as f64 / steps,
         wall_time_per_step_ms: 1e3 * wall / steps,
         real_time_factor: if wall > 0.0 {

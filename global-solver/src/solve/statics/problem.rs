@@ -8,6 +8,7 @@ use crate::fem::element::LocalForce;
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::fem::state::LineState;
+use crate::fem::tangent_refresh::TangentPass;
 use crate::loads::hydro::CurrentDrag;
 use crate::loads::{ElementLoad, Weight};
 
@@ -61,13 +62,14 @@ impl StaticProblem<'_> {
 impl StaticProblem<'_> {
     /// [`NewtonSystem::evaluate_for`] with a further local force per element (the dynamics'
     /// stiffness-proportional damping; empty for none), assembled with the elements'
-    /// elastic forces ([`assemble_with_local_forces`]).
+    /// elastic forces ([`assemble_with_local_forces`]), the elements' tangents kept or
+    /// refreshed as `pass` says.
     pub(crate) fn evaluate_with_local_forces(
         &mut self,
         config: &Configuration,
         local_forces: &[LocalForce],
         out: &mut Assembly,
-        want: Want,
+        (want, pass): (Want, TangentPass<'_>),
     ) {
         let weight = Weight {
             factor: self.weight_factor,
@@ -82,7 +84,7 @@ impl StaticProblem<'_> {
         }
         loads.extend(self.extra_loads.iter().map(|b| b.as_ref()));
         assemble_with_local_forces(
-            want,
+            (want, pass),
             self.line,
             config,
             &mut self.state,
@@ -96,7 +98,7 @@ impl StaticProblem<'_> {
 
 impl NewtonSystem for StaticProblem<'_> {
     fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
-        self.evaluate_with_local_forces(config, &[], out, want);
+        self.evaluate_with_local_forces(config, &[], out, (want, TangentPass::Full));
     }
 
     fn constrained(&self) -> &[bool] {

@@ -10,7 +10,7 @@ use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::rotation::inverse_tangent;
 use crate::solve::dynamics::consistent_mass::consistent_mass_in_sea;
 use crate::solve::dynamics::mass::{has_added_mass, lumped_mass_in_sea};
-use nalgebra::Vector3;
+use nalgebra::{Matrix3, Vector3};
 
 /// `Mₑ·x` of a 12×12 element matrix (column-major) and a 12-vector, as a sum over the
 /// columns in order, `y = Σⱼ Mₑ[:, j]·xⱼ`: the summation order of nalgebra's fixed-size
@@ -145,6 +145,35 @@ impl DynamicProblem<'_> {
             out[o..o + 3].copy_from_slice(v.as_slice());
             for k in 3..6 {
                 out[o + k] = m.rotary * x[o + k];
+            }
+        }
+    }
+
+    /// The mass (and mass-proportional damping) blocks of the iteration matrix, `f` times
+    /// the mass tangent, into `out`.
+    pub(super) fn add_mass_tangent(&mut self, f: f64, out: &mut Assembly) {
+        if self.consistent_mass {
+            self.add_mass_tangent_consistent(f, out);
+            return;
+        }
+        for (node, m) in self.mass.iter().enumerate() {
+            let o = DOF_PER_NODE * node;
+            let mt = m.translational * f;
+            let theta = self.work.theta[node];
+            let mr: Matrix3<f64> = if m.rotary > 0.0 {
+                inverse_tangent(&theta) * (f * m.rotary)
+            } else {
+                Matrix3::zeros()
+            };
+            for i in 0..3 {
+                for j in 0..3 {
+                    if mt[(i, j)] != 0.0 {
+                        out.tangent.add(o + i, o + j, mt[(i, j)]);
+                    }
+                    if mr[(i, j)] != 0.0 {
+                        out.tangent.add(o + 3 + i, o + 3 + j, mr[(i, j)]);
+                    }
+                }
             }
         }
     }

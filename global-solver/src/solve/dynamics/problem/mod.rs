@@ -28,10 +28,11 @@ use super::damping::RayleighDamping;
 use super::excitation::{EndMotion, HarmonicForce};
 use super::mass::{ElementMass, NodalMass};
 use super::scheme::Coefficients;
-use crate::fem::assembly::Assembly;
+use crate::fem::assembly::{Assembly, PARALLEL_MIN_ELEMENTS};
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::element::LocalForce;
 use crate::fem::evaluation::Want;
+use crate::fem::tangent_refresh::TangentPass;
 use crate::solve::linear::{LineFactorisation, LineMatrix};
 use crate::solve::statics::newton::NewtonScratch;
 use crate::solve::statics::StaticProblem;
@@ -42,6 +43,7 @@ mod inertia;
 mod mass_tests;
 #[cfg(test)]
 mod observed_system;
+mod refresh;
 #[cfg(test)]
 mod residual_only_tests;
 mod restart;
@@ -49,6 +51,8 @@ mod start;
 mod step;
 #[cfg(test)]
 mod step_correction_tests;
+#[cfg(test)]
+mod tangent_refresh_tests;
 
 /// The converged state at the start of a step.
 #[derive(Debug, PartialEq)]
@@ -246,6 +250,11 @@ pub struct DynamicProblem<'a> {
     ///
     /// [`NewtonSystem::kept_factorisation`]: crate::solve::statics::NewtonSystem::kept_factorisation
     pub chord_steps: bool,
+    /// Refresh the iteration matrix element by element after a step's first one
+    /// ([`crate::fem::tangent_refresh`]): on when a section law is hysteretic (where chord
+    /// steps are off) and the line is below [`PARALLEL_MIN_ELEMENTS`] elements (its element
+    /// loop serial, so that a run is the same at any thread count).
+    pub tangent_refresh: bool,
     /// Internal forces, weight, point loads at their dynamic factors, seabed, history state.
     pub statics: StaticProblem<'a>,
     pub coefficients: Coefficients,
@@ -276,10 +285,30 @@ pub struct DynamicProblem<'a> {
 /// that per `residual_only` (BENCHMARKS.md, session 11).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct EvaluationCounts {
-    /// Evaluations with the iteration matrix ([`Want::Tangent`]).
+    /// Evaluations with the iteration matrix ([`Want::Tangent`]) computed in full.
     pub with_tangent: u64,
+    /// Evaluations with the iteration matrix refreshed where an element's tangent went
+    /// stale ([`DynamicProblem::tangent_refresh`]): a residual-only evaluation plus the
+    /// tangents of `refreshed_elements` elements in all.
+    pub with_refreshed_tangent: u64,
+    /// Elements whose tangent the refreshed evaluations recomputed, in all.
+    pub refreshed_elements: u64,
     /// Evaluations of the residual alone ([`Want::Residual`]).
     pub residual_only: u64,
+    /// Elements of the line.
+    pub line_elements: u64,
+}
+
+impl EvaluationCounts {
+    /// The share of the line's elements whose tangent a refreshed evaluation recomputed, on
+    /// average (0 without refreshed evaluations).
+    pub fn refreshed_element_fraction(&self) -> f64 {
+        let refreshes = self.with_refreshed_tangent * self.line_elements;
+        if refreshes == 0 {
+            return 0.0;
+        }
+        self.refreshed_elements as f64 / refreshes as f64
+    }
 }
 
 /// Data of the step being solved.
@@ -319,6 +348,9 @@ struct Work {
     /// The elements' local damping forces of the last evaluation (stiffness part of the
     /// Rayleigh damping; empty without it).
     damping_local: Vec<LocalForce>,
+    /// The step's iteration matrix and the element tangents it was built from
+    /// ([`DynamicProblem::tangent_refresh`]).
+    refresh: refresh::RefreshWork,
 }
 
 /// What the chord-length correction ([`super::chord_projection`]) needs: the bending
@@ -355,10 +387,12 @@ impl<'a> DynamicProblem<'a> {
             .elements
             .iter()
             .any(|e| e.local.law.is_hysteretic());
+        let elements = statics.line.elements.len();
         Self {
             predictor,
             step_correction: true,
             chord_steps: !hysteretic,
+            tangent_refresh: hysteretic && elements < PARALLEL_MIN_ELEMENTS,
             statics,
             coefficients,
             damping,
@@ -371,7 +405,10 @@ impl<'a> DynamicProblem<'a> {
             wave_surface: None,
             step: Step::default(),
             work: Work::default(),
-            evaluations: EvaluationCounts::default(),
+            evaluations: EvaluationCounts {
+                line_elements: elements as u64,
+                ..EvaluationCounts::default()
+            },
         }
     }
 
@@ -431,16 +468,16 @@ impl<'a> DynamicProblem<'a> {
 
     /// `f_int − f_ext` at `config` (static problem and time-varying loads at the step's end
     /// time) into `out`, with the loads' stiffness and damping contributions in the tangent
-    /// when `want` asks for it.
+    /// when `want` asks for it, the elements' tangents kept or refreshed as `pass` says.
     fn evaluate_static(
         &mut self,
         config: &Configuration,
         (velocity, damping): (&[f64], &[LocalForce]),
-        want: Want,
+        (want, pass): (Want, TangentPass<'_>),
         out: &mut Assembly,
     ) {
         self.statics
-            .evaluate_with_local_forces(config, damping, out, want);
+            .evaluate_with_local_forces(config, damping, out, (want, pass));
         let ctx = LoadContext {
             time_s: self.step.time_s,
             config,

@@ -37,9 +37,12 @@ impl<'p, 'a> Observed<'p, 'a> {
         self.problem.evaluation_counts().residual_only - self.before.residual_only
     }
 
-    /// Evaluations with the tangent since the problem was wrapped.
+    /// Evaluations with the tangent (in full or refreshed) since the problem was wrapped.
     pub fn tangents(&self) -> u64 {
-        self.problem.evaluation_counts().with_tangent - self.before.with_tangent
+        let [now, before] = [self.problem.evaluation_counts(), self.before];
+        now.with_tangent + now.with_refreshed_tangent
+            - before.with_tangent
+            - before.with_refreshed_tangent
     }
 }
 

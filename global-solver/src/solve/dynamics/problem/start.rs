@@ -6,6 +6,7 @@ use super::StepState;
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::evaluation::Want;
+use crate::fem::tangent_refresh::TangentPass;
 use crate::solve::linear::LineMatrix;
 use nalgebra::Vector3;
 
@@ -25,7 +26,12 @@ impl DynamicProblem<'_> {
         self.update_mass(config, t0);
         let velocity = vec![0.0; n];
         self.step.time_s = t0;
-        self.evaluate_static(config, (&velocity, &[]), Want::Residual, work);
+        self.evaluate_static(
+            config,
+            (&velocity, &[]),
+            (Want::Residual, TangentPass::Full),
+            work,
+        );
         let residual = work.residual.clone();
         let mut acceleration = vec![0.0; n];
         let mut velocity = velocity;

@@ -6,12 +6,12 @@ use super::{DynamicProblem, StepState};
 use crate::fem::assembly::Assembly;
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::evaluation::Want;
-use crate::fem::rotation::{exp_map, inverse_tangent, log_map};
+use crate::fem::rotation::{exp_map, log_map};
 use crate::solve::dynamics::chord_projection;
 use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
 use crate::solve::statics::newton::NewtonScratch;
 use crate::solve::statics::NewtonSystem;
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 
 impl DynamicProblem<'_> {
     /// Prepare the step from `start` over `dt`: the mass at the start configuration, the
@@ -19,6 +19,7 @@ impl DynamicProblem<'_> {
     /// extrapolation at free DOFs, the prescribed positions at moving ends, then the chord
     /// lengths corrected, [`Self::correct_chord_lengths`]) into `config`.
     pub(crate) fn begin_step(&mut self, start: &StepState, dt: f64, config: &mut Configuration) {
+        self.work.refresh.start_step();
         let c = self.coefficients;
         let n = self.ndof();
         self.update_mass(&start.config, start.time_s);
@@ -330,8 +331,10 @@ impl NewtonSystem for DynamicProblem<'_> {
     /// The step's residual (module documentation of the parent) and, as `want` asks, its
     /// iteration matrix `K + c_d·C + c_m·M`.
     fn evaluate_for(&mut self, config: &Configuration, out: &mut Assembly, want: Want) {
+        let refresh = self.refreshes(want);
         let counts = &mut self.evaluations;
         match want {
+            Want::Tangent if refresh => counts.with_refreshed_tangent += 1,
             Want::Tangent => counts.with_tangent += 1,
             Want::Residual => counts.residual_only += 1,
         }
@@ -351,7 +354,7 @@ impl NewtonSystem for DynamicProblem<'_> {
             k.local_forces(self.statics.line, config, (&c, dt), want, &mut damping);
         }
         let v1 = std::mem::take(&mut self.work.v1);
-        self.evaluate_static(config, (&v1, &damping), want, out);
+        self.evaluate_elements_and_loads(config, (&v1, &damping), (want, refresh), out);
         self.work.v1 = v1;
         self.work.damping_local = damping;
         let n = self.ndof();
@@ -386,36 +389,7 @@ impl NewtonSystem for DynamicProblem<'_> {
             }
         }
         self.work.inertia = inertia;
-        if !want.tangent() {
-            return;
-        }
-
-        // Mass (and mass-proportional damping) blocks of the tangent.
-        let f = c_m + c_d * a0;
-        if self.consistent_mass {
-            self.add_mass_tangent_consistent(f, out);
-            return;
-        }
-        for (node, m) in self.mass.iter().enumerate() {
-            let o = DOF_PER_NODE * node;
-            let mt = m.translational * f;
-            let theta = self.work.theta[node];
-            let mr: Matrix3<f64> = if m.rotary > 0.0 {
-                inverse_tangent(&theta) * (f * m.rotary)
-            } else {
-                Matrix3::zeros()
-            };
-            for i in 0..3 {
-                for j in 0..3 {
-                    if mt[(i, j)] != 0.0 {
-                        out.tangent.add(o + i, o + j, mt[(i, j)]);
-                    }
-                    if mr[(i, j)] != 0.0 {
-                        out.tangent.add(o + 3 + i, o + 3 + j, mr[(i, j)]);
-                    }
-                }
-            }
-        }
+        self.finish_iteration_matrix((want, refresh), c_m + c_d * a0, out);
     }
 
     fn constrained(&self) -> &[bool] {
