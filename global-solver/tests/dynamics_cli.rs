@@ -42,17 +42,24 @@ fn hanging(dynamics: Value) -> Value {
     })
 }
 
+/// `global-solver run -q --plots <plots>` of the shipped model `data/models/<name>` into `out`.
+fn run_shipped(name: &str, plots: &str, out: &Path) -> std::process::Output {
+    let model = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../data/models")
+        .join(name);
+    bin()
+        .args(["run", "-q", "--plots", plots])
+        .arg(&model)
+        .arg("--out")
+        .arg(out)
+        .output()
+        .unwrap()
+}
+
 #[test]
 fn run_writes_time_histories_envelopes_plots_and_summary() {
     let dir = tempfile::tempdir().unwrap();
-    let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/models/cantilever-pluck.json");
-    let out = bin()
-        .args(["run", "-q", "--plots", "all"])
-        .arg(&model)
-        .arg("--out")
-        .arg(dir.path())
-        .output()
-        .unwrap();
+    let out = run_shipped("cantilever-pluck.json", "all", dir.path());
     assert_eq!(
         out.status.code(),
         Some(0),
@@ -353,14 +360,7 @@ fn envelope_and_extremes_cover_the_statistics_window_only() {
 #[test]
 fn hysteretic_run_refreshes_its_iteration_matrices() {
     let dir = tempfile::tempdir().unwrap();
-    let model = Path::new(env!("CARGO_MANIFEST_DIR")).join("../data/models/pure-vibration.json");
-    let out = bin()
-        .args(["run", "-q", "--plots", "none"])
-        .arg(&model)
-        .arg("--out")
-        .arg(dir.path())
-        .output()
-        .unwrap();
+    let out = run_shipped("pure-vibration.json", "none", dir.path());
     assert_eq!(out.status.code(), Some(0));
     let s: Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("summary.json")).unwrap())

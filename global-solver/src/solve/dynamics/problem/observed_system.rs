@@ -6,7 +6,7 @@ use crate::fem::assembly::Assembly;
 use crate::fem::configuration::Configuration;
 use crate::fem::evaluation::Want;
 use crate::solve::linear::{LineFactorisation, LineMatrix, SingularMatrix};
-use crate::solve::statics::newton::{LoadScale, NewtonScratch};
+use crate::solve::statics::newton::{solve, LoadScale, NewtonScratch};
 use crate::solve::statics::NewtonSystem;
 
 /// `problem` with every tangent evaluated (`always_full`: Newton before the residual-only
@@ -87,4 +87,53 @@ impl NewtonSystem for Observed<'_, '_> {
     fn keep_newton_scratch(&mut self, scratch: NewtonScratch) {
         self.problem.keep_newton_scratch(scratch)
     }
+}
+
+/// What [`step_side_by_side`] measured: the largest distance between the two runs' nodes
+/// after any step (m), and each run's Newton iterations and tangent evaluations.
+pub(super) struct SideBySide {
+    pub largest_gap_m: f64,
+    pub iterations: [u64; 2],
+    pub tangents: [u64; 2],
+}
+
+/// Step `problems` side by side `steps` times of `dt` from `config` at rest (each from its
+/// own [`DynamicProblem::initial_state`]), Newton with `settings` through [`Observed`] as
+/// `configure(k, …)` sets it for problem `k`.
+pub(super) fn step_side_by_side(
+    problems: &mut [DynamicProblem<'_>; 2],
+    (config, dt, steps): (&Configuration, f64, usize),
+    settings: &crate::input::NewtonSettings,
+    configure: impl Fn(usize, &mut Observed<'_, '_>),
+) -> SideBySide {
+    let mut work = Assembly::new(problems[0].statics.line);
+    let mut states = problems
+        .each_mut()
+        .map(|p| p.initial_state(config, 0.0, &mut work));
+    let mut configs = [config.clone(), config.clone()];
+    let mut out = SideBySide {
+        largest_gap_m: 0.0,
+        iterations: [0; 2],
+        tangents: [0; 2],
+    };
+    for step in 1..=steps {
+        for (k, p) in problems.iter_mut().enumerate() {
+            p.begin_step(&states[k], dt, &mut configs[k]);
+            let mut system = Observed::new(p);
+            configure(k, &mut system);
+            let outcome = solve(&mut system, &mut configs[k], settings, &mut work)
+                .unwrap_or_else(|e| panic!("step {step}: {e}"));
+            out.iterations[k] += u64::from(outcome.iterations);
+            out.tangents[k] += system.tangents();
+            states[k] = p.finish_step(&configs[k]);
+        }
+        let gap = configs[0]
+            .positions
+            .iter()
+            .zip(&configs[1].positions)
+            .map(|(x, y)| (x - y).norm())
+            .fold(0.0, f64::max);
+        out.largest_gap_m = out.largest_gap_m.max(gap);
+    }
+    out
 }

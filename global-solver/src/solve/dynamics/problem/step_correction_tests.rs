@@ -7,12 +7,11 @@
 //! 100× tighter, within the default tolerances' reach (positions 1e-4 m, 1e-6 of the top
 //! tension); and the correction saves iterations. Chord steps and probes: the last three tests.
 
-use super::observed_system::Observed;
+use super::observed_system::step_side_by_side;
 use super::{DynamicProblem, StepState};
 use crate::fem::assembly::Assembly;
 use crate::solve::dynamics::integrator::{run, RunStatistics};
 use crate::solve::dynamics::setup::{dynamic_problem, loop_settings};
-use crate::solve::statics::newton::solve;
 use crate::solve::statics::NewtonSystem;
 use std::path::Path;
 
@@ -126,46 +125,26 @@ fn step_correction_saves_iterations_and_ends_at_the_same_state() {
 }
 
 /// The riser above stepped `steps` times side by side with and without chord steps and
-/// probes ([`Observed::chord_steps`]): the largest distance between the two runs' end
-/// positions over the steps (m), and the tangent evaluations of each run.
+/// probes ([`super::observed_system::Observed::chord_steps`]): the largest distance between
+/// the two runs' end positions over the steps (m), and the tangent evaluations of each run.
 fn side_by_side(steps: usize) -> (f64, [u64; 2]) {
     let a = analysis(200);
     let statics = crate::solve::statics::run_statics(&a, |_| {});
     assert!(statics.converged(), "statics: {:?}", statics.failure);
     let d = a.model.dynamics.as_ref().expect("dynamics");
     let config = statics.stages.last().expect("stages").configuration.clone();
-    let line = &statics.line;
     let settings = loop_settings(d).newton;
     let mut problems = [
         dynamic_problem(&a, d, &statics, &config),
         dynamic_problem(&a, d, &statics, &config),
     ];
-    let mut work = Assembly::new(line);
-    let mut states = problems
-        .each_mut()
-        .map(|p| p.initial_state(&config, 0.0, &mut work));
-    let mut configs = [config.clone(), config.clone()];
-    let mut tangents = [0, 0];
-    let mut largest_gap: f64 = 0.0;
-    for step in 1..=steps {
-        for (k, p) in problems.iter_mut().enumerate() {
-            p.begin_step(&states[k], d.time_step_s, &mut configs[k]);
-            let mut system = Observed::new(p);
-            system.chord_steps = k == 0;
-            solve(&mut system, &mut configs[k], &settings, &mut work)
-                .unwrap_or_else(|e| panic!("step {step}: {e}"));
-            tangents[k] += system.tangents();
-            states[k] = p.finish_step(&configs[k]);
-        }
-        let gap = configs[0]
-            .positions
-            .iter()
-            .zip(&configs[1].positions)
-            .map(|(x, y)| (x - y).norm())
-            .fold(0.0, f64::max);
-        largest_gap = largest_gap.max(gap);
-    }
-    (largest_gap, tangents)
+    let run = step_side_by_side(
+        &mut problems,
+        (&config, d.time_step_s, steps),
+        &settings,
+        |k, system| system.chord_steps = k == 0,
+    );
+    (run.largest_gap_m, run.tangents)
 }
 
 /// The riser above stepped `steps` times with and without chord steps and probes

@@ -7,12 +7,10 @@
 //! elements with Morison drag and added mass, seabed contact with friction and objective
 //! damping (every term of the iteration matrix that a refresh leaves stale).
 
-use super::observed_system::Observed;
+use super::observed_system::step_side_by_side;
 use super::residual_only_tests::{analysis, static_start};
-use crate::fem::assembly::Assembly;
 use crate::input::NewtonSettings;
 use crate::solve::dynamics::setup::{dynamic_problem, loop_settings};
-use crate::solve::statics::newton::solve;
 
 /// 30 steps (3 s) side by side with and without the refresh: every step's end positions
 /// within the displacement tolerance (1e-5 m) of each other; at least 0.6 of the step's
@@ -25,7 +23,6 @@ fn refreshed_iteration_matrices_reach_the_full_tangents_steps() {
     let analysis = analysis();
     let (statics, config) = static_start(&analysis);
     let d = analysis.model.dynamics.as_ref().expect("dynamics");
-    let line = &statics.line;
     let settings: NewtonSettings = loop_settings(d).newton;
     let mut problems = [
         dynamic_problem(&analysis, d, &statics, &config),
@@ -33,30 +30,13 @@ fn refreshed_iteration_matrices_reach_the_full_tangents_steps() {
     ];
     assert!(problems[0].tangent_refresh, "on for a hysteretic law");
     problems[1].tangent_refresh = false;
-    let mut work = Assembly::new(line);
-    let mut states = problems
-        .each_mut()
-        .map(|p| p.initial_state(&config, 0.0, &mut work));
-    let mut configs = [config.clone(), config.clone()];
-    let mut iterations = [0u64; 2];
-    let mut largest_gap: f64 = 0.0;
-    for step in 1..=30 {
-        for (k, p) in problems.iter_mut().enumerate() {
-            p.begin_step(&states[k], d.time_step_s, &mut configs[k]);
-            let mut system = Observed::new(p);
-            let outcome = solve(&mut system, &mut configs[k], &settings, &mut work)
-                .unwrap_or_else(|e| panic!("step {step}: {e}"));
-            iterations[k] += u64::from(outcome.iterations);
-            states[k] = p.finish_step(&configs[k]);
-        }
-        let gap = configs[0]
-            .positions
-            .iter()
-            .zip(&configs[1].positions)
-            .map(|(x, y)| (x - y).norm())
-            .fold(0.0, f64::max);
-        largest_gap = largest_gap.max(gap);
-    }
+    let run = step_side_by_side(
+        &mut problems,
+        (&config, d.time_step_s, 30),
+        &settings,
+        |_, _| {},
+    );
+    let (largest_gap, iterations) = (run.largest_gap_m, run.iterations);
     let [with, without] = problems.each_ref().map(|p| p.evaluation_counts());
     assert!(largest_gap <= 1e-5, "steps apart by {largest_gap:e} m");
     assert_eq!(without.with_refreshed_tangent, 0);
