@@ -201,16 +201,7 @@ pub(crate) fn element_response_with(
     extra: Option<&LocalForce>,
     r: &mut ElementResponse,
 ) {
-    // The extra force's frame is this element's at the same nodes (a function of the
-    // nodes alone): reused, not rebuilt.
-    let frame = match extra {
-        Some(x) => x.frame,
-        None => CorotatedFrame::new(nodes),
-    };
-    let dl = frame.deformations(props.length_m);
-    local_response_into(props, &dl, (committed, trial), want, &mut r.local);
-    r.frame = frame.kin.rr;
-    r.current_length_m = frame.kin.ln;
+    let frame = frame_and_local_response(nodes, props, (committed, trial), want, extra, r);
     write_global(&frame, want, extra, r);
 }
 
@@ -230,14 +221,8 @@ pub(crate) fn element_response_refreshed(
     kept: &mut KeptTangent,
     r: &mut ElementResponse,
 ) -> Option<Matrix12> {
-    let frame = match extra {
-        Some(x) => x.frame,
-        None => CorotatedFrame::new(nodes),
-    };
-    let dl = frame.deformations(props.length_m);
-    local_response_into(props, &dl, (committed, trial), Want::Tangent, &mut r.local);
-    r.frame = frame.kin.rr;
-    r.current_length_m = frame.kin.ln;
+    let states = (committed, trial);
+    let frame = frame_and_local_response(nodes, props, states, Want::Tangent, extra, r);
     let stale = kept.is_stale(&r.local.tangent, &r.frame, r.local.force[0], props.length_m);
     let want = if stale { Want::Tangent } else { Want::Residual };
     write_global(&frame, want, extra, r);
@@ -246,6 +231,32 @@ pub(crate) fn element_response_refreshed(
         *kept = KeptTangent::of(r);
         change
     })
+}
+
+/// The element frame at `nodes` and the local response for `want` into `r` (with the frame
+/// and chord length): the first half of [`element_response_with`]. The extra force's frame
+/// is this element's at the same nodes (a function of the nodes alone): reused, not rebuilt.
+#[inline(always)]
+fn frame_and_local_response(
+    nodes: &ElementNodes,
+    props: &LocalProperties,
+    states: (
+        &[SectionState; GAUSS_POINTS],
+        &mut [SectionState; GAUSS_POINTS],
+    ),
+    want: Want,
+    extra: Option<&LocalForce>,
+    r: &mut ElementResponse,
+) -> CorotatedFrame {
+    let frame = match extra {
+        Some(x) => x.frame,
+        None => CorotatedFrame::new(nodes),
+    };
+    let dl = frame.deformations(props.length_m);
+    local_response_into(props, &dl, states, want, &mut r.local);
+    r.frame = frame.kin.rr;
+    r.current_length_m = frame.kin.ln;
+    frame
 }
 
 /// The global force (and the tangent when `want` asks for it) of the local response in

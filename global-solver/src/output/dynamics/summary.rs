@@ -192,7 +192,7 @@ pub fn finish_dynamics(
         tangent_evaluations_per_step: (ev.with_tangent + ev.with_refreshed_tangent) as f64 / steps,
         refreshed_tangent_evaluations_per_step: ev.with_refreshed_tangent as f64 / steps,
         refreshed_element_fraction: ev.refreshed_element_fraction(),
-        residual_only_evaluations_per_step: stats.evaluations.residual_only as f64 / steps,
+        residual_only_evaluations_per_step: ev.residual_only as f64 / steps,
         wall_time_per_step_ms: 1e3 * wall / steps,
         real_time_factor: if wall > 0.0 {
             stats.simulated_time_s / wall

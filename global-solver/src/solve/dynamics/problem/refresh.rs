@@ -44,7 +44,6 @@ impl DynamicProblem<'_> {
         out: &mut Assembly,
     ) {
         let mut kept = std::mem::take(&mut self.work.refresh);
-        let before = kept.tangents.refreshed();
         let pass = match (&mut kept.matrix, refresh) {
             (Some(matrix), true) => (
                 Want::Residual,
@@ -59,7 +58,8 @@ impl DynamicProblem<'_> {
             _ => (want, TangentPass::Full),
         };
         self.evaluate_static(config, (velocity, damping), pass, out);
-        self.evaluations.refreshed_elements += kept.tangents.refreshed() - before;
+        // Both are counted since the problem was built.
+        self.evaluations.refreshed_elements = kept.tangents.refreshed();
         self.work.refresh = kept;
     }
 
