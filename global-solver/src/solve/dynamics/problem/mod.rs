@@ -40,6 +40,8 @@ use nalgebra::Vector3;
 
 mod inertia;
 #[cfg(test)]
+mod iteration_matrix_tests;
+#[cfg(test)]
 mod mass_tests;
 #[cfg(test)]
 mod observed_system;

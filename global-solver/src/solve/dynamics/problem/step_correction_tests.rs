@@ -16,7 +16,7 @@ use crate::solve::statics::NewtonSystem;
 use std::path::Path;
 
 /// The benchmark riser of `bench/touchdown_500m.py` on `elements` elements.
-fn analysis(elements: usize) -> crate::Analysis {
+pub(super) fn analysis(elements: usize) -> crate::Analysis {
     let length = 500.0;
     let model = serde_json::json!({
         "title": "touchdown riser",
