@@ -13,10 +13,26 @@ pub const DOF_PER_NODE: usize = 6;
 
 /// Nodal positions and rotations. `rotations[i]` is the rotation of node i from the
 /// stress-free reference (the nodal triad of element e is `rotations[i]·R₀ₑ`).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct Configuration {
     pub positions: Vec<Vector3<f64>>,
     pub rotations: Vec<UnitQuaternion<f64>>,
+}
+
+impl Clone for Configuration {
+    fn clone(&self) -> Self {
+        Self {
+            positions: self.positions.clone(),
+            rotations: self.rotations.clone(),
+        }
+    }
+
+    /// Field by field, into the storage already held (a derived `clone_from` clones anew
+    /// and drops the old vectors: two allocations per call, once per time step).
+    fn clone_from(&mut self, source: &Self) {
+        self.positions.clone_from(&source.positions);
+        self.rotations.clone_from(&source.rotations);
+    }
 }
 
 impl Configuration {

@@ -37,7 +37,7 @@ const B: usize = 6;
 pub(super) const BLOCK_PIVOT_RELATIVE: f64 = 1e-12;
 
 /// A block-tridiagonal matrix with 6×6 blocks (see the module documentation).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct LineMatrix {
     /// `D_p`, one per node.
     diagonal: Vec<Matrix6<f64>>,
@@ -45,6 +45,25 @@ pub struct LineMatrix {
     lower: Vec<Matrix6<f64>>,
     /// `U_p = A[p][p+1]`, one per pair of neighbours.
     upper: Vec<Matrix6<f64>>,
+}
+
+impl Clone for LineMatrix {
+    fn clone(&self) -> Self {
+        Self {
+            diagonal: self.diagonal.clone(),
+            lower: self.lower.clone(),
+            upper: self.upper.clone(),
+        }
+    }
+
+    /// Block by block into the storage already held (a derived `clone_from` clones anew and
+    /// drops the old vectors: the kept iteration matrix of [`crate::fem::tangent_refresh`]
+    /// is copied twice per time step, 116 kB at 200 elements).
+    fn clone_from(&mut self, source: &Self) {
+        self.diagonal.clone_from(&source.diagonal);
+        self.lower.clone_from(&source.lower);
+        self.upper.clone_from(&source.upper);
+    }
 }
 
 impl LineMatrix {
