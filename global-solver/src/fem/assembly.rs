@@ -237,21 +237,23 @@ fn add_elements(
         .zip(elements.trial.iter_mut())
         .enumerate()
     {
-        let nodes = line.element_nodes(config, ei);
+        // The nodes' state is read only when the element has no extra local force, whose
+        // frame is built already (the damping's, [`LocalForce::frame`]).
+        let nodes = || line.element_nodes(config, ei);
         let states = (&committed.sections, &mut trial.sections);
         let props = &line.elements[ei].local;
         match &mut pass {
             TangentPass::Full => {
-                element_response_with(&nodes, props, states, want, extra.of(ei), &mut r)
+                element_response_with(nodes, props, states, want, extra.of(ei), &mut r)
             }
             TangentPass::Keep(kept) => {
-                element_response_with(&nodes, props, states, want, extra.of(ei), &mut r);
+                element_response_with(nodes, props, states, want, extra.of(ei), &mut r);
                 kept.push(KeptTangent::of(&r));
             }
             TangentPass::Refresh { kept, matrix } => {
                 let element = kept.of_mut(ei);
                 if let Some(change) =
-                    element_response_refreshed(&nodes, props, states, extra.of(ei), element, &mut r)
+                    element_response_refreshed(nodes, props, states, extra.of(ei), element, &mut r)
                 {
                     matrix.add_element(line.mesh.elements[ei].nodes, &change);
                     kept.count_refreshed();
@@ -323,10 +325,9 @@ fn element_at(
     want: Want,
     extra: Option<&LocalForce>,
 ) -> ElementResponse {
-    let nodes = line.element_nodes(config, ei);
     let mut r = ElementResponse::blank();
     element_response_with(
-        &nodes,
+        || line.element_nodes(config, ei),
         &line.elements[ei].local,
         (&committed.sections, &mut trial.sections),
         want,

@@ -180,7 +180,7 @@ pub fn element_response_into(
     want: Want,
     r: &mut ElementResponse,
 ) {
-    element_response_with(nodes, props, (committed, trial), want, None, r);
+    element_response_with(|| *nodes, props, (committed, trial), want, None, r);
 }
 
 /// [`element_response_into`] with an `extra` local force of the element (a viscous force in
@@ -189,9 +189,10 @@ pub fn element_response_into(
 /// the sum of the two transformations (the transformation is linear in the local force and
 /// tangent, Battini & Pacoste 2002, eq. 38–60) at the cost of one. `r.local` stays the
 /// elastic response (the section forces an engineer reads); `r.extra_force` is the extra
-/// force's own global nodal force, from the same maps of the frame.
+/// force's own global nodal force, from the same maps of the frame. `nodes` gives the state
+/// of the element's nodes; it is called only without `extra`, whose frame is built already.
 pub(crate) fn element_response_with(
-    nodes: &ElementNodes,
+    nodes: impl FnOnce() -> ElementNodes,
     props: &LocalProperties,
     (committed, trial): (
         &[SectionState; GAUSS_POINTS],
@@ -211,7 +212,7 @@ pub(crate) fn element_response_with(
 /// Then it returns the change of the element's global tangent against `kept` and keeps the
 /// new one; otherwise `None` (and `r.tangent` is not written).
 pub(crate) fn element_response_refreshed(
-    nodes: &ElementNodes,
+    nodes: impl FnOnce() -> ElementNodes,
     props: &LocalProperties,
     (committed, trial): (
         &[SectionState; GAUSS_POINTS],
@@ -233,12 +234,13 @@ pub(crate) fn element_response_refreshed(
     })
 }
 
-/// The element frame at `nodes` and the local response for `want` into `r` (with the frame
-/// and chord length): the first half of [`element_response_with`]. The extra force's frame
-/// is this element's at the same nodes (a function of the nodes alone): reused, not rebuilt.
+/// The element frame at `nodes()` and the local response for `want` into `r` (with the
+/// frame and chord length): the first half of [`element_response_with`]. The extra force's
+/// frame is this element's at the same nodes (a function of the nodes alone): reused, not
+/// rebuilt, and `nodes` not called.
 #[inline(always)]
 fn frame_and_local_response(
-    nodes: &ElementNodes,
+    nodes: impl FnOnce() -> ElementNodes,
     props: &LocalProperties,
     states: (
         &[SectionState; GAUSS_POINTS],
@@ -250,7 +252,7 @@ fn frame_and_local_response(
 ) -> CorotatedFrame {
     let frame = match extra {
         Some(x) => x.frame,
-        None => CorotatedFrame::new(nodes),
+        None => CorotatedFrame::new(&nodes()),
     };
     let dl = frame.deformations(props.length_m);
     local_response_into(props, &dl, states, want, &mut r.local);

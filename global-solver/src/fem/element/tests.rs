@@ -207,7 +207,7 @@ fn extra_local_force_is_transformed_as_the_sum_of_both() {
             let mut r = ElementResponse::blank();
             let mut trial = Default::default();
             element_response_with(
-                &n,
+                || n,
                 &props(),
                 (&Default::default(), &mut trial),
                 want,
