@@ -491,7 +491,7 @@ fn log_residual_only(iteration: u32, converged: bool, chord_step: bool) {
 
 /// The Newton correction `K·δ = −r` into `delta` (zero at held DOFs, whose tangent rows
 /// become identity rows), by the system's linear solve.
-fn correction<S: NewtonSystem>(
+pub(crate) fn correction<S: NewtonSystem>(
     system: &mut S,
     work: &mut Assembly,
     constrained: &[bool],

@@ -10,28 +10,14 @@
 //! steps) is the response's own nonlinearity, not a missing tangent term: the step's
 //! iterations are at Newton's floor for its predictor (BENCHMARKS.md, session 18).
 
+use super::residual_only_tests::free_hang_with_morison;
 use super::step_correction_tests::analysis as touchdown_riser;
 use super::DynamicProblem;
 use crate::fem::assembly::Assembly;
 use crate::fem::evaluation::Want;
 use crate::solve::dynamics::setup::{dynamic_problem, loop_settings};
-use crate::solve::statics::newton::solve;
+use crate::solve::statics::newton::{correction, solve};
 use crate::solve::statics::NewtonSystem;
-use std::path::PathBuf;
-
-/// The shipped linear free hang (`data/models/free-hang-120m.json`: laid on a flat seabed
-/// with axial and lateral friction, end B lifted and moved, 2 % Rayleigh damping, 1 m heave
-/// of end B) on 2 m elements, with Morison drag (normal and axial) and added mass.
-fn free_hang() -> crate::Analysis {
-    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../data/models/free-hang-120m.json");
-    let text = std::fs::read_to_string(&file).expect("shipped model");
-    let mut m: serde_json::Value = serde_json::from_str(&text).expect("json");
-    m["line_types"][0]["hydrodynamics"] =
-        serde_json::json!({"cd_normal": 1.2, "cd_axial": 0.008, "ca_normal": 1.0});
-    m["lines"][0]["sections"][0]["segment_length_m"] = serde_json::json!(2.0);
-    let model = serde_json::from_value(m).expect("model");
-    crate::resolve(model, &file).expect("valid model")
-}
 
 /// Largest free entries `(force N, moment N·m)` of `v`.
 fn largest(v: &[f64], held: &[bool]) -> (f64, f64) {
@@ -59,17 +45,9 @@ fn derivative_along_correction(
     const STEPS: [f64; 6] = [0.2, 0.1, 0.05, 0.02, 0.01, 0.005];
     let held = p.constrained().to_vec();
     p.evaluate_for(config, work, Want::Tangent);
-    let mut k = work.tangent.clone();
-    let mut delta: Vec<f64> = work
-        .residual
-        .iter()
-        .zip(&held)
-        .map(|(r, &h)| if h { 0.0 } else { -r })
-        .collect();
-    for (i, _) in held.iter().enumerate().filter(|(_, &h)| h) {
-        k.set_identity_row(i);
-    }
-    p.solve_linear(&mut k, &mut delta).expect("regular");
+    let mut delta = vec![0.0; held.len()];
+    // (Newton's own correction: the held rows become identity rows, which `largest` skips.)
+    correction(p, work, &held, &mut delta).expect("regular");
     let k_delta = work.tangent.multiply(&delta);
     let mut along = |scale: f64| {
         let mut x = config.clone();
@@ -128,10 +106,15 @@ fn touchdown_iteration_matrix_is_the_residuals_derivative() {
     assert_consistent(&touchdown_riser(100), 150, &[20, 60, 150]);
 }
 
-/// The free hang above (friction, objective Rayleigh damping, axial drag besides): at 0.5 s,
-/// 1.5 s and 3 s (when written, gaps 1.1e-4–2.9e-4 N and 4e-8–8e-8 N·m against 4–21 N and
+/// The shipped linear free hang (`free-hang-120m.json`: laid on a flat seabed with axial and
+/// lateral friction, end B lifted and moved, 2 % Rayleigh damping, 1 m heave of end B) on 2 m
+/// elements with Morison drag (normal and axial) and added mass: at 0.5 s, 1.5 s and 3 s (when written, gaps 1.1e-4–2.9e-4 N and 4e-8–8e-8 N·m against 4–21 N and
 /// 0.26–1.7 N·m, the round-off's at ε = 0.2–0.1).
 #[test]
 fn free_hang_iteration_matrix_is_the_residuals_derivative() {
-    assert_consistent(&free_hang(), 30, &[5, 15, 30]);
+    assert_consistent(
+        &free_hang_with_morison("free-hang-120m.json"),
+        30,
+        &[5, 15, 30],
+    );
 }

@@ -59,8 +59,15 @@ fn config_bits(c: &Configuration) -> Vec<u64> {
 
 /// The test model (module documentation) as an analysis (also [`super::mass_tests`]'s).
 pub(super) fn analysis() -> crate::Analysis {
+    free_hang_with_morison("free-hang-120m-hysteretic.json")
+}
+
+/// The shipped free hang `data/models/<name>` on 2 m elements with Morison drag (Cd 1.2
+/// normal, 0.008 axial) and added mass (Ca 1), 3 s of dynamics.
+pub(super) fn free_hang_with_morison(name: &str) -> crate::Analysis {
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../data/models/free-hang-120m-hysteretic.json");
+        .join("../data/models")
+        .join(name);
     let text = std::fs::read_to_string(&file).expect("shipped model");
     let mut m: serde_json::Value = serde_json::from_str(&text).expect("json");
     m["line_types"][0]["hydrodynamics"] =
