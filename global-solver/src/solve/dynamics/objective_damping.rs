@@ -36,7 +36,7 @@ use crate::fem::element::{element_response, CorotatedFrame, LocalForce, Vector12
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
 use crate::fem::state::LineState;
-use crate::solve::linear::LineMatrix;
+use crate::solve::linear::{column_sum_product, LineMatrix};
 use nalgebra::{SMatrix, SVector};
 
 type Vector7 = SVector<f64, 7>;
@@ -194,7 +194,9 @@ impl ObjectiveDamping {
                         s.acceleration[k] = c.acceleration(dt, dq, s0.rate[k], s0.acceleration[k]);
                     }
                     let cl = &self.local_damping[e];
-                    let fv = cl * s.rate;
+                    // nalgebra's product bit for bit, in this kernel's build (the operator
+                    // was an out-of-line call in the baseline build).
+                    let fv = Vector7::from(column_sum_product(cl, &s.rate.into()));
                     self.trial_power_w += fv.dot(&s.rate);
                     out.push(LocalForce {
                         frame,

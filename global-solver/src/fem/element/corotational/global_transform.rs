@@ -52,9 +52,16 @@ impl CorotatedFrame {
         (force, tangent): (&mut Vector12, &mut Matrix12),
         part_force: &mut Vector12,
     ) {
-        self.force_tangent_and_part(local_force, local_tangent, force, tangent, |g, ti| {
-            self.part_force_to_global(g, ti, part, part_force)
-        });
+        self.force_tangent_and_part(
+            local_force,
+            local_tangent,
+            force,
+            tangent,
+            // Inlined into the kernel's build (a closure left out of line ran in the
+            // baseline build).
+            #[inline(always)]
+            |g, ti| self.part_force_to_global(g, ti, part, part_force),
+        );
     }
 
     /// The global force of a local force `part` with the frame's spin map `g` and the ends'
@@ -120,9 +127,13 @@ impl CorotatedFrame {
         force: &mut Vector12,
         part_force: &mut Vector12,
     ) {
-        self.force_and_part(local_force, force, |g, ti| {
-            self.part_force_to_global(g, ti, part, part_force)
-        });
+        self.force_and_part(
+            local_force,
+            force,
+            // Inlined into the kernel's build, as above.
+            #[inline(always)]
+            |g, ti| self.part_force_to_global(g, ti, part, part_force),
+        );
     }
 
     /// The two above (`part` as in [`Self::force_tangent_and_part`]).

@@ -12,30 +12,18 @@ use crate::solve::dynamics::consistent_mass::consistent_mass_in_sea;
 use crate::solve::dynamics::mass::{has_added_mass, lumped_mass_in_sea};
 use nalgebra::{Matrix3, Vector3};
 
-/// `Mₑ·x` of a 12×12 element matrix (column-major) and a 12-vector, as a sum over the
-/// columns in order, `y = Σⱼ Mₑ[:, j]·xⱼ`: the summation order of nalgebra's fixed-size
-/// product (`gemv`), so the result is the same bit for bit, with the loops unrolled and
-/// vectorised. Not inlined: inlined into [`DynamicProblem::mass_times`] its registers
-/// spilled (≈ 500 instructions per element with the gathers, ≈ 310 as a call, issue 18).
+/// `Mₑ·x` of a 12×12 element matrix (column-major) and a 12-vector,
+/// [`crate::solve::linear::column_sum_product`]: nalgebra's `gemv` summation order, so the
+/// result is the same bit for bit, with the loops unrolled and vectorised. Not inlined:
+/// inlined into [`DynamicProblem::mass_times`] its registers spilled (≈ 500 instructions per
+/// element with the gathers, ≈ 310 as a call, issue 18).
 ///
 /// (In the CPU's widest vector build, [`riser_shared::simd`].)
 #[inline(never)]
 fn element_product(me: &crate::fem::element::Matrix12, x: &[f64; 12]) -> [f64; 12] {
     riser_shared::simd::dispatch(
         #[inline(always)]
-        || {
-            let m = me.as_slice();
-            let mut y = [0.0; 12];
-            for (yi, mi) in y.iter_mut().zip(&m[..12]) {
-                *yi = mi * x[0];
-            }
-            for (j, &xj) in x.iter().enumerate().skip(1) {
-                for (yi, mi) in y.iter_mut().zip(&m[12 * j..12 * j + 12]) {
-                    *yi += mi * xj;
-                }
-            }
-            y
-        },
+        || crate::solve::linear::column_sum_product(me, x),
     )
 }
 
