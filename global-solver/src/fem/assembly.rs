@@ -3,8 +3,10 @@
 //! node by node, so the half-bandwidth is 11 and the cost is linear in the number of elements).
 
 use crate::fem::configuration::{Configuration, DOF_PER_NODE};
+use crate::fem::element::lanes::LANES;
 use crate::fem::element::{
-    element_response_refreshed, element_response_with, ElementResponse, LocalForce, SectionForces,
+    element_response_refreshed, element_response_with, element_responses_with_x4, ElementResponse,
+    LocalForce, SectionForces,
 };
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
@@ -224,10 +226,16 @@ fn add_elements(
     out: &mut Assembly,
     scales: &mut Scales,
 ) {
-    let elements = &mut state.elements;
     if let TangentPass::Keep(kept) = &mut pass {
         kept.clear();
     }
+    // Tangents from scratch: four elements at a time, the rest below one by one.
+    let first = if want.tangent() && !matches!(pass, TangentPass::Refresh { .. }) {
+        add_elements_in_fours(line, config, state, (loads, extra), &mut pass, out, scales)
+    } else {
+        0
+    };
+    let elements = &mut state.elements;
     // One response, overwritten by every element (none built, zeroed and moved per
     // element).
     let mut r = ElementResponse::blank();
@@ -236,6 +244,7 @@ fn add_elements(
         .iter()
         .zip(elements.trial.iter_mut())
         .enumerate()
+        .skip(first)
     {
         // The nodes' state is read only when the element has no extra local force, whose
         // frame is built already (the damping's, [`LocalForce::frame`]).
@@ -271,6 +280,63 @@ fn add_elements(
             scales,
         );
     }
+}
+
+/// [`add_elements`] with the tangent from scratch (`pass` full or keeping), four elements at
+/// a time ([`element_responses_with_x4`]: the same numbers bit for bit as one at a time),
+/// each added to the system in element order; returns the number of elements done (a
+/// multiple of four; the rest is left to the caller).
+fn add_elements_in_fours(
+    line: &LineModel,
+    config: &Configuration,
+    state: &mut LineState,
+    (loads, extra): ElementTerms,
+    pass: &mut TangentPass<'_>,
+    out: &mut Assembly,
+    scales: &mut Scales,
+) -> usize {
+    let elements = &mut state.elements;
+    let mut r: [ElementResponse; LANES] = std::array::from_fn(|_| ElementResponse::blank());
+    let fours = elements
+        .committed
+        .chunks_exact(LANES)
+        .zip(elements.trial.chunks_exact_mut(LANES));
+    let mut done = 0;
+    for (committed, trial) in fours {
+        let ei: [usize; LANES] = std::array::from_fn(|k| done + k);
+        let states: [_; LANES] = {
+            let mut trial = trial.iter_mut();
+            std::array::from_fn(|k| {
+                let t = trial.next().expect("four trial states");
+                (&committed[k].sections, &mut t.sections)
+            })
+        };
+        element_responses_with_x4(
+            ei.map(|e| move || line.element_nodes(config, e)),
+            ei.map(|e| &line.elements[e].local),
+            states,
+            ei.map(|e| extra.of(e)),
+            r.each_mut(),
+        );
+        for (k, r) in r.iter().enumerate() {
+            if let TangentPass::Keep(kept) = pass {
+                kept.push(KeptTangent::of(r));
+            }
+            let e = ei[k];
+            add_element(
+                line,
+                config,
+                (loads, extra.of(e)),
+                e,
+                r,
+                Want::Tangent,
+                out,
+                scales,
+            );
+        }
+        done += LANES;
+    }
+    done
 }
 
 /// [`add_elements`] with the responses of a chunk of elements computed in parallel, then

@@ -6,6 +6,7 @@
 //! Conventions: a spatial (global) spin δw updates a rotation multiplicatively,
 //! `R ← exp(δŵ)·R`; the rotation vector θ of `R = exp(θ̂)` is `log(R)`.
 
+use crate::fem::element::lanes::{zeros, Lane};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 /// The skew-symmetric matrix `S(a)` with `S(a)·b = a × b`.
@@ -117,7 +118,7 @@ pub(crate) fn unit(v: &Vector3<f64>) -> Vector3<f64> {
 
 /// Coefficients of the inverse tangent operator for a rotation vector of angle φ:
 /// `a = (φ/2)/tan(φ/2)`, `b = (1 − a)/φ²`, and `a'/φ`, `b'/φ` (series for small φ).
-fn tangent_coefficients(phi: f64) -> (f64, f64, f64, f64) {
+pub(crate) fn tangent_coefficients(phi: f64) -> (f64, f64, f64, f64) {
     if phi < 2e-2 {
         let p2 = phi * phi;
         let p4 = p2 * p2;
@@ -166,14 +167,45 @@ pub(crate) fn inverse_tangent_and_derivative(
     theta: &Vector3<f64>,
     m: &Vector3<f64>,
 ) -> (Matrix3<f64>, Matrix3<f64>) {
-    let (a, b, da, db) = tangent_coefficients(theta.norm());
-    let t = Matrix3::identity() * a + theta * theta.transpose() * b - skew(theta) * 0.5;
+    inverse_tangent_and_derivative_with(theta, m, tangent_coefficients(theta.norm()))
+}
+
+/// [`inverse_tangent_and_derivative`] with the coefficients `(a, b, a'/φ, b'/φ)` of
+/// [`tangent_coefficients`] given: generic over the scalar, so that four elements' ends are
+/// computed in the lanes of [`crate::fem::element::lanes::F64x4`], each lane's bits the
+/// `f64` ones (the coefficients, which branch on the angle, are taken lane by lane).
+#[inline(always)]
+pub(crate) fn inverse_tangent_and_derivative_with<T: Lane>(
+    theta: &Vector3<T>,
+    m: &Vector3<T>,
+    (a, b, da, db): (T, T, T, T),
+) -> (Matrix3<T>, Matrix3<T>) {
+    let half = T::splat(0.5);
+    let t = identity::<T>() * a + theta * theta.transpose() * b - skew_of(theta) * half;
     let tm = theta.dot(m);
     let d = m * theta.transpose() * da
         + theta * theta.transpose() * (db * tm)
-        + (theta * m.transpose() + Matrix3::identity() * tm) * b
-        - skew(m) * 0.5;
+        + (theta * m.transpose() + identity::<T>() * tm) * b
+        - skew_of(m) * half;
     (t, d)
+}
+
+/// The 3×3 identity (nalgebra's `identity()` fills through an iterator: a store loop for a
+/// 32-byte scalar).
+#[inline(always)]
+fn identity<T: Lane>() -> Matrix3<T> {
+    let mut i = zeros::<T, 3, 3>();
+    for k in 0..3 {
+        i[(k, k)] = T::one();
+    }
+    i
+}
+
+/// [`skew`] over any scalar.
+#[inline(always)]
+fn skew_of<T: Lane>(a: &Vector3<T>) -> Matrix3<T> {
+    let z = T::zero();
+    Matrix3::new(z, -a.z, a.y, a.z, z, -a.x, -a.y, a.x, z)
 }
 
 #[cfg(test)]

@@ -20,6 +20,7 @@
 //! any axis, as in the in-plane case, and is unchanged when the section axes are relabelled
 //! by a quarter turn. Local rotations `θ̄ᵢ = log(Rᵣᵀ Rgᵢ)`, elongation `ū = lₙ − l₀`.
 
+use super::lanes::Lane;
 use super::local::{local_response_into, LocalProperties, LocalResponse};
 use super::spin_map::SpinMap;
 use crate::fem::evaluation::Want;
@@ -59,20 +60,21 @@ pub struct ElementResponse {
     pub extra_force: Vector12,
 }
 
-/// The co-rotational element frame and local deformations.
+/// The co-rotational element frame and local deformations (of one element, or of four in
+/// the lanes of [`super::lanes::F64x4`]).
 #[derive(Debug, Clone, Copy)]
-struct Kinematics {
-    ln: f64,
-    rr: Matrix3<f64>,
-    theta1: Vector3<f64>,
-    theta2: Vector3<f64>,
+struct Kinematics<T = f64> {
+    ln: T,
+    rr: Matrix3<T>,
+    theta1: Vector3<T>,
+    theta2: Vector3<T>,
     /// Local components of the reference vector `q`, of the nodes' second axes `q₁`, `q₂`
     /// and third axes `p₁`, `p₂`.
-    q: Vector3<f64>,
-    qn1: Vector3<f64>,
-    qn2: Vector3<f64>,
-    pn1: Vector3<f64>,
-    pn2: Vector3<f64>,
+    q: Vector3<T>,
+    qn1: Vector3<T>,
+    qn2: Vector3<T>,
+    pn1: Vector3<T>,
+    pn2: Vector3<T>,
 }
 
 /// The chord frame of the nodes (module documentation): `lₙ`, `[r₁ r₂ r₃]`, the reference
@@ -135,23 +137,46 @@ fn kinematics(n: &ElementNodes) -> Kinematics {
 /// The coefficients of the frame's twist spin (row 1 of Gᵀ) on the nodal spins and on the
 /// relative transverse (local y) displacement: `ω₁ = η·ω₂ + Σᵢ spinᵢ·wᵢ +
 /// translation·(δu₂ − δu₁)_y/lₙ` (see [`kinematics`] for q).
-struct TwistCoefficients {
-    spin: [[f64; 3]; 2],
-    translation: f64,
+struct TwistCoefficients<T = f64> {
+    spin: [[T; 3]; 2],
+    translation: T,
 }
 
-fn twist_coefficients(
-    q: &Vector3<f64>,
-    qa: &Vector3<f64>,
-    qb: &Vector3<f64>,
-    pa: &Vector3<f64>,
-    pb: &Vector3<f64>,
-) -> TwistCoefficients {
-    let h = 0.5 * (1.0 / q[1]);
-    let spin = |qi: &Vector3<f64>, pi: &Vector3<f64>| [(qi[1] + pi[2]) * h, -qi[0] * h, -pi[0] * h];
+#[inline(always)]
+fn twist_coefficients<T: Lane>(
+    q: &Vector3<T>,
+    qa: &Vector3<T>,
+    qb: &Vector3<T>,
+    pa: &Vector3<T>,
+    pb: &Vector3<T>,
+) -> TwistCoefficients<T> {
+    let h = T::splat(0.5) * (T::one() / q[1]);
+    let spin = |qi: &Vector3<T>, pi: &Vector3<T>| [(qi[1] + pi[2]) * h, -qi[0] * h, -pi[0] * h];
     TwistCoefficients {
         spin: [spin(qa, pa), spin(qb, pb)],
         translation: (pa[0] + pb[0]) * h,
+    }
+}
+
+/// The spin map `Gᵀ` (3×12, local) of the frame of `kin`, `δŵ = Gᵀ·δp`, by its non-zero
+/// entries.
+#[inline(always)]
+fn spin_coefficients<T: Lane>(kin: &Kinematics<T>) -> SpinMap<T> {
+    let ln = kin.ln;
+    let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
+    // Twist spin of the frame (r₃ ⟂ q): ω₁ = η·ω₂ + (r₃·δq)/q₂ with η = q₁/q₂, and
+    // r₃·δq = ½Σᵢ[ωᵢₓ(qᵢ_y + pᵢ_z) − ωᵢ_y·qᵢₓ − ωᵢ_z·pᵢₓ] + ½(p₁ₓ + p₂ₓ)·(δu₂ − δu₁)_y/lₙ.
+    // (The reciprocals of q₂ and lₙ taken once each; the tangent's frame-spin variation
+    // reads 1/lₙ back from g₁₂.)
+    let eta = q[0] * (T::one() / q[1]);
+    let c = twist_coefficients(&kin.q, &qa, &qb, &pa, &pb);
+    let inv_ln = T::one() / ln;
+    SpinMap {
+        g01: -c.translation * inv_ln,
+        g21: -inv_ln,
+        g02: eta * inv_ln,
+        g12: inv_ln,
+        spin: c.spin,
     }
 }
 
@@ -381,23 +406,7 @@ impl CorotatedFrame {
 
     /// The spin map `Gᵀ` (3×12, local) of the frame, `δŵ = Gᵀ·δp`, by its non-zero entries.
     fn spin_coefficients(&self) -> SpinMap {
-        let kin = &self.kin;
-        let ln = kin.ln;
-        let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
-        // Twist spin of the frame (r₃ ⟂ q): ω₁ = η·ω₂ + (r₃·δq)/q₂ with η = q₁/q₂, and
-        // r₃·δq = ½Σᵢ[ωᵢₓ(qᵢ_y + pᵢ_z) − ωᵢ_y·qᵢₓ − ωᵢ_z·pᵢₓ] + ½(p₁ₓ + p₂ₓ)·(δu₂ − δu₁)_y/lₙ.
-        // (The reciprocals of q₂ and lₙ taken once each; the tangent's frame-spin variation
-        // reads 1/lₙ back from g₁₂.)
-        let eta = q[0] * (1.0 / q[1]);
-        let c = twist_coefficients(&kin.q, &qa, &qb, &pa, &pb);
-        let inv_ln = 1.0 / ln;
-        SpinMap {
-            g01: -c.translation * inv_ln,
-            g21: -inv_ln,
-            g02: eta * inv_ln,
-            g12: inv_ln,
-            spin: c.spin,
-        }
+        spin_coefficients(&self.kin)
     }
 
     /// The dense spin map `Gᵀ` (3×12, local).
@@ -427,4 +436,7 @@ impl CorotatedFrame {
     }
 }
 
+mod four_elements;
 mod global_transform;
+
+pub(crate) use four_elements::element_responses_with_x4;

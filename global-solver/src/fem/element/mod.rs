@@ -1,15 +1,19 @@
 //! The two-node 3D beam element: co-rotational kinematics ([`corotational`]) around a local
 //! linear Euler–Bernoulli beam with a pluggable bending law at two Gauss points ([`local`]),
-//! and the recovery of the section forces an engineer reads ([`SectionForces`]).
+//! and the recovery of the section forces an engineer reads ([`SectionForces`]); the frame's
+//! tangent transformation of four elements at once runs in the lanes of [`lanes::F64x4`].
 
 pub(crate) mod corotational;
+pub(crate) mod lanes;
 pub(crate) mod local;
 pub(crate) mod spin_map;
 
 pub use corotational::{
     element_response, CorotatedFrame, ElementNodes, ElementResponse, Matrix12, Vector12,
 };
-pub(crate) use corotational::{element_response_refreshed, element_response_with, LocalForce};
+pub(crate) use corotational::{
+    element_response_refreshed, element_response_with, element_responses_with_x4, LocalForce,
+};
 pub use local::{LocalProperties, GAUSS_XI};
 
 use nalgebra::Vector3;

@@ -21,11 +21,13 @@
 //! replaces (the `gemm`/`tr_mul` of the previous version) and leaves out only the terms with a
 //! structural zero factor, so its results are the same floating-point numbers.
 
+use super::lanes::{zeros, Lane};
 use nalgebra::{SMatrix, SVector, Vector3};
 
-/// Vectors and matrices over the 9 independent nodal variables.
-pub(crate) type Vector9 = SVector<f64, 9>;
-pub(crate) type Matrix9 = SMatrix<f64, 9, 9>;
+/// Vectors and matrices over the 9 independent nodal variables (of one element, or of four
+/// in [`super::lanes::F64x4`]).
+pub(crate) type Vector9<T = f64> = SVector<T, 9>;
+pub(crate) type Matrix9<T = f64> = SMatrix<T, 9, 9>;
 
 /// Full (12) index of each independent variable: `δu₁`, `δw₁`, `δw₂`.
 #[cfg(test)] // the tests expand reduced results with it; the kernels use the block map
@@ -35,13 +37,13 @@ pub(crate) const INDEPENDENT: [usize; 9] = [0, 1, 2, 3, 4, 5, 9, 10, 11];
 /// `gt(0,2) = −gt(0,8)`, `gt(1,2) = −gt(1,8)`, and the twist row's spin entries
 /// `gt(0, 3+k)`, `gt(0, 9+k)`.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct SpinMap {
-    pub g01: f64,
-    pub g21: f64,
-    pub g02: f64,
-    pub g12: f64,
+pub(crate) struct SpinMap<T = f64> {
+    pub g01: T,
+    pub g21: T,
+    pub g02: T,
+    pub g12: T,
     /// `[gt(0, 3..6), gt(0, 9..12)]`.
-    pub spin: [[f64; 3]; 2],
+    pub spin: [[T; 3]; 2],
 }
 
 impl SpinMap {
@@ -62,11 +64,13 @@ impl SpinMap {
         gt[(2, 7)] = -self.g21;
         gt
     }
+}
 
+impl<T: Lane> SpinMap<T> {
     /// `G·x` (the 12-vector `Gᵀ.tr_mul(x)`) at the independent variables.
     #[inline(always)]
-    pub(crate) fn g_times(&self, x: &Vector3<f64>) -> Vector9 {
-        let mut out = Vector9::zeros();
+    pub(crate) fn g_times(&self, x: &Vector3<T>) -> Vector9<T> {
+        let mut out = zeros();
         out[1] = self.g01 * x[0] + self.g21 * x[2];
         out[2] = self.g02 * x[0] + self.g12 * x[1];
         for k in 0..3 {
@@ -80,9 +84,9 @@ impl SpinMap {
 /// `Bᵀ·f` at the independent variables: `Sᵀf − G·(f₁..₃ + f₄..₆)` (`S` selects `ū` as
 /// `−e₀ + e₆` and the nodal spins).
 #[inline(always)]
-pub(crate) fn b_transpose_times(g: &SpinMap, f: &SVector<f64, 7>) -> Vector9 {
+pub(crate) fn b_transpose_times<T: Lane>(g: &SpinMap<T>, f: &SVector<T, 7>) -> Vector9<T> {
     let ms = f.fixed_rows::<3>(1) + f.fixed_rows::<3>(4);
-    let mut out = Vector9::zeros();
+    let mut out = zeros();
     out[0] = -f[0];
     out[1] = -(g.g01 * ms[0] + g.g21 * ms[2]);
     out[2] = -(g.g02 * ms[0] + g.g12 * ms[1]);
@@ -101,9 +105,9 @@ pub(crate) fn b_transpose_times(g: &SpinMap, f: &SVector<f64, 7>) -> Vector9 {
 /// stored (nor zeroed) as a 7×9 matrix; every entry is the same expression as in the
 /// matrix form.
 #[inline(always)]
-pub(crate) fn b_transpose_k_b(g: &SpinMap, k: &SMatrix<f64, 7, 7>) -> Matrix9 {
+pub(crate) fn b_transpose_k_b<T: Lane>(g: &SpinMap<T>, k: &SMatrix<T, 7, 7>) -> Matrix9<T> {
     let ksum = k.fixed_columns::<3>(1) + k.fixed_columns::<3>(4);
-    let mut out = Matrix9::zeros();
+    let mut out = zeros();
     for c in 0..9 {
         let y = k_times_b_column(g, k, &ksum, c);
         let ysum = [y[1] + y[4], y[2] + y[5], y[3] + y[6]];
@@ -122,13 +126,13 @@ pub(crate) fn b_transpose_k_b(g: &SpinMap, k: &SMatrix<f64, 7, 7>) -> Matrix9 {
 /// `ksum = K₋,₁..₃ + K₋,₄..₆`: `S` selects `−ū` at column 0 and the nodal spins at 3..9, and
 /// `Gᵀ`'s column `c` has its non-zero entries only.
 #[inline(always)]
-fn k_times_b_column(
-    g: &SpinMap,
-    k: &SMatrix<f64, 7, 7>,
-    ksum: &SMatrix<f64, 7, 3>,
+fn k_times_b_column<T: Lane>(
+    g: &SpinMap<T>,
+    k: &SMatrix<T, 7, 7>,
+    ksum: &SMatrix<T, 7, 3>,
     c: usize,
-) -> [f64; 7] {
-    let mut y = [0.0; 7];
+) -> [T; 7] {
+    let mut y = [T::zero(); 7];
     match c {
         0 => {
             for (r, y) in y.iter_mut().enumerate() {
@@ -160,7 +164,11 @@ fn k_times_b_column(
 /// nodal force blocks `v` (`Q_b·g = v_b × g`): the 3×3 block of row block `b` and the column of
 /// `Gᵀ` at each independent variable, term by term in the order of the dense product.
 #[inline(always)]
-pub(crate) fn subtract_skew_times_spin_map(k: &mut Matrix9, g: &SpinMap, v: &[Vector3<f64>; 3]) {
+pub(crate) fn subtract_skew_times_spin_map<T: Lane>(
+    k: &mut Matrix9<T>,
+    g: &SpinMap<T>,
+    v: &[Vector3<T>; 3],
+) {
     for (b, v) in v.iter().enumerate() {
         let (i0, i1, i2) = (3 * b, 3 * b + 1, 3 * b + 2);
         let (vx, vy, vz) = (v[0], v[1], v[2]);

@@ -3,7 +3,10 @@
 //! the geometric terms of the chord and of the frame's spin map, computed on the nine
 //! independent variables and rotated to global axes.
 
-use super::{twist_coefficients, CorotatedFrame, Matrix12, Vector12};
+use super::{
+    spin_coefficients, twist_coefficients, CorotatedFrame, Kinematics, Matrix12, Vector12,
+};
+use crate::fem::element::lanes::{zeros, Lane};
 use crate::fem::element::spin_map::{
     b_transpose_k_b, b_transpose_times, subtract_skew_times_spin_map, Matrix9, SpinMap, Vector9,
 };
@@ -74,8 +77,7 @@ impl CorotatedFrame {
         part: &SVector<f64, 7>,
         out: &mut Vector12,
     ) {
-        let fp = b_transpose_times(g, &spin_force(part, ti));
-        self.force_to_global(&fp, out);
+        part_force_to_global(&self.kin, g, ti, part, out);
     }
 
     /// The two above: the pair's force and tangent, then `part(g, ti)` with the frame's
@@ -93,17 +95,14 @@ impl CorotatedFrame {
         riser_shared::simd::dispatch(
             #[inline(always)]
             || {
-                let mut fa = SVector::<f64, 7>::zeros();
-                let mut ka = SMatrix::<f64, 7, 7>::zeros();
-                let ti = self.spin_force_and_tangent(local_force, local_tangent, &mut fa, &mut ka);
-                let g = self.spin_coefficients();
-                let f_local = b_transpose_times(&g, &fa);
-                let mut k_local = b_transpose_k_b(&g, &ka);
-                self.add_chord_geometric_stiffness(&mut k_local, &g, &f_local, fa[0]);
-                self.subtract_frame_spin_variation(&mut k_local, &g, &fa);
-                self.force_to_global(&f_local, force);
-                self.tangent_to_global(&k_local, tangent);
-                part(&g, &ti);
+                let ends = end_spin_maps(&self.kin, local_force);
+                let g = force_and_tangent_to_global(
+                    &self.kin,
+                    &ends,
+                    (local_force, local_tangent),
+                    (force, tangent),
+                );
+                part(&g, &ends.0);
             },
         )
     }
@@ -152,205 +151,261 @@ impl CorotatedFrame {
                 let fa = spin_force(local_force, &ti);
                 let g = self.spin_coefficients();
                 let f_local = b_transpose_times(&g, &fa);
-                self.force_to_global(&f_local, force);
+                force_to_global(kin, &f_local, force);
                 part(&g, &ti);
             },
         )
     }
+}
 
-    /// Local rotations → local spins (the `B_a` map, `T_s⁻¹` of each end rotation): the
-    /// forces `f_a = B_aᵀ·f_l` and the tangent `K_a = B_aᵀ k_l B_a + K_h`, where `K_h` is the
-    /// derivative of `T_s⁻ᵀ(θ̄)` at fixed end moments; written into `fa` and `ka` (zero on
-    /// entry); returns `[T₁⁻¹, T₂⁻¹]` (bit for bit [`inverse_tangent`] of each end).
-    #[inline(always)]
-    fn spin_force_and_tangent(
-        &self,
-        local_force: &SVector<f64, 7>,
-        local_tangent: &SMatrix<f64, 7, 7>,
-        fa: &mut SVector<f64, 7>,
-        ka: &mut SMatrix<f64, 7, 7>,
-    ) -> [Matrix3<f64>; 2] {
-        let kin = &self.kin;
-        let m1 = local_force.fixed_rows::<3>(1).into_owned();
-        let m2 = local_force.fixed_rows::<3>(4).into_owned();
-        let (ti1, dh1) = inverse_tangent_and_derivative(&kin.theta1, &m1);
-        let (ti2, dh2) = inverse_tangent_and_derivative(&kin.theta2, &m2);
-        // B_a = diag(1, T₁⁻¹, T₂⁻¹): f_a = B_aᵀ f_l and B_aᵀ k_l B_a block by block.
-        let ti = [ti1, ti2];
-        *fa = spin_force(local_force, &ti);
-        let k = local_tangent;
-        ka[(0, 0)] = k[(0, 0)];
-        for (a, ta) in ti.iter().enumerate() {
-            let oa = 1 + 3 * a;
-            let row = k.fixed_view::<1, 3>(0, oa) * ta;
-            ka.fixed_view_mut::<1, 3>(0, oa).copy_from(&row);
-            let col = ta.transpose() * k.fixed_view::<3, 1>(oa, 0);
-            ka.fixed_view_mut::<3, 1>(oa, 0).copy_from(&col);
-            for (b, tb) in ti.iter().enumerate() {
-                let ob = 1 + 3 * b;
-                let blk = ta.transpose() * k.fixed_view::<3, 3>(oa, ob) * tb;
-                ka.fixed_view_mut::<3, 3>(oa, ob).copy_from(&blk);
+/// `[T₁⁻¹, T₂⁻¹]` and `[H₁, H₂]` of the end rotations of `kin` at the end moments of
+/// `local_force`: [`inverse_tangent_and_derivative`] of each end (scalar: its coefficients
+/// branch on the angle).
+#[inline(always)]
+pub(super) fn end_spin_maps(
+    kin: &Kinematics,
+    local_force: &SVector<f64, 7>,
+) -> ([Matrix3<f64>; 2], [Matrix3<f64>; 2]) {
+    let m1 = local_force.fixed_rows::<3>(1).into_owned();
+    let m2 = local_force.fixed_rows::<3>(4).into_owned();
+    let (ti1, dh1) = inverse_tangent_and_derivative(&kin.theta1, &m1);
+    let (ti2, dh2) = inverse_tangent_and_derivative(&kin.theta2, &m2);
+    ([ti1, ti2], [dh1, dh2])
+}
+
+/// The global force and tangent of the local pair through the frame of `kin`, with the
+/// ends' `(T⁻¹, H)` of [`end_spin_maps`], into `force` and `tangent` (every entry
+/// overwritten); returns the frame's spin map. Generic over the scalar: one element in
+/// `f64`, four in the lanes of [`crate::fem::element::lanes::F64x4`] with each lane's bits those of `f64`.
+#[inline(always)]
+pub(super) fn force_and_tangent_to_global<T: Lane>(
+    kin: &Kinematics<T>,
+    (ti, dh): &([Matrix3<T>; 2], [Matrix3<T>; 2]),
+    (local_force, local_tangent): (&SVector<T, 7>, &SMatrix<T, 7, 7>),
+    (force, tangent): (&mut SVector<T, 12>, &mut SMatrix<T, 12, 12>),
+) -> SpinMap<T> {
+    let mut fa = zeros::<T, 7, 1>();
+    let mut ka = zeros::<T, 7, 7>();
+    spin_force_and_tangent((ti, dh), local_force, local_tangent, &mut fa, &mut ka);
+    let g = spin_coefficients(kin);
+    let f_local = b_transpose_times(&g, &fa);
+    let mut k_local = b_transpose_k_b(&g, &ka);
+    add_chord_geometric_stiffness(kin, &mut k_local, &g, &f_local, fa[0]);
+    subtract_frame_spin_variation(kin, &mut k_local, &g, &fa);
+    force_to_global(kin, &f_local, force);
+    tangent_to_global(kin, &k_local, tangent);
+    g
+}
+
+/// The global force of a local force `part` with the frame's spin map `g` and the ends'
+/// `ti` = T⁻¹, already taken for the whole: `E·Bᵀ·B_aᵀ·part` into `out`.
+#[inline(always)]
+pub(super) fn part_force_to_global<T: Lane>(
+    kin: &Kinematics<T>,
+    g: &SpinMap<T>,
+    ti: &[Matrix3<T>; 2],
+    part: &SVector<T, 7>,
+    out: &mut SVector<T, 12>,
+) {
+    let fp = b_transpose_times(g, &spin_force(part, ti));
+    force_to_global(kin, &fp, out);
+}
+
+/// Local rotations → local spins (the `B_a` map, `T_s⁻¹` of each end rotation): the
+/// forces `f_a = B_aᵀ·f_l` and the tangent `K_a = B_aᵀ k_l B_a + K_h`, where `K_h = H·T⁻¹`
+/// is the derivative of `T_s⁻ᵀ(θ̄)` at fixed end moments; written into `fa` and `ka` (zero
+/// on entry), with `ti` = `[T₁⁻¹, T₂⁻¹]` and `dh` = `[H₁, H₂]`.
+#[inline(always)]
+fn spin_force_and_tangent<T: Lane>(
+    (ti, dh): (&[Matrix3<T>; 2], &[Matrix3<T>; 2]),
+    local_force: &SVector<T, 7>,
+    local_tangent: &SMatrix<T, 7, 7>,
+    fa: &mut SVector<T, 7>,
+    ka: &mut SMatrix<T, 7, 7>,
+) {
+    // B_a = diag(1, T₁⁻¹, T₂⁻¹): f_a = B_aᵀ f_l and B_aᵀ k_l B_a block by block.
+    *fa = spin_force(local_force, ti);
+    let k = local_tangent;
+    ka[(0, 0)] = k[(0, 0)];
+    for (a, ta) in ti.iter().enumerate() {
+        let oa = 1 + 3 * a;
+        let row = k.fixed_view::<1, 3>(0, oa) * ta;
+        ka.fixed_view_mut::<1, 3>(0, oa).copy_from(&row);
+        let col = ta.transpose() * k.fixed_view::<3, 1>(oa, 0);
+        ka.fixed_view_mut::<3, 1>(oa, 0).copy_from(&col);
+        for (b, tb) in ti.iter().enumerate() {
+            let ob = 1 + 3 * b;
+            let blk = ta.transpose() * k.fixed_view::<3, 3>(oa, ob) * tb;
+            ka.fixed_view_mut::<3, 3>(oa, ob).copy_from(&blk);
+        }
+    }
+    let kh1 = dh[0] * ti[0];
+    let kh2 = dh[1] * ti[1];
+    {
+        let mut b = ka.fixed_view_mut::<3, 3>(1, 1);
+        b += kh1;
+    }
+    {
+        let mut b = ka.fixed_view_mut::<3, 3>(4, 4);
+        b += kh2;
+    }
+}
+
+/// The geometric terms of the chord's rotation (all local, independent rows and columns):
+/// `N·D − Q·Gᵀ`, with `D` the transverse projector `(I − r₁r₁ᵀ)/lₙ` of the relative
+/// displacement and `Q` the skew matrices of the nodal force blocks `n = Pᵀm̄ = f_local − r·N`.
+#[inline(always)]
+fn add_chord_geometric_stiffness<T: Lane>(
+    kin: &Kinematics<T>,
+    k_local: &mut Matrix9<T>,
+    g: &SpinMap<T>,
+    f_local: &Vector9<T>,
+    n: T,
+) {
+    let ln = kin.ln;
+    for c in 1..3 {
+        k_local[(c, c)] += T::one() * n / ln;
+    }
+    let nv = [
+        Vector3::new(f_local[0] + n, f_local[1], f_local[2]),
+        rows3(f_local.as_slice(), 3),
+        rows3(f_local.as_slice(), 6),
+    ];
+    subtract_skew_times_spin_map(k_local, g, &nv);
+}
+
+/// The variation of the frame's spin map at fixed moments: `K −= A` with
+/// `A = ∂(G·m_s)/∂p`, `m_s = m̄₁ + m̄₂`, including the variation of the twist row of `Gᵀ`
+/// through the reference vector q (see [`super::kinematics`]); independent rows and columns.
+#[inline(always)]
+fn subtract_frame_spin_variation<T: Lane>(
+    kin: &Kinematics<T>,
+    k_local: &mut Matrix9<T>,
+    g: &SpinMap<T>,
+    fa: &SVector<T, 7>,
+) {
+    let ln = kin.ln;
+    let ms = Vector3::new(fa[1] + fa[4], fa[2] + fa[5], fa[3] + fa[6]);
+    // ∇(1/lₙ) = −r/lₙ² with r = ∇lₙ = (−e₀ + e₆) (local).
+    let mut d_inv_ln = zeros::<T, 9, 1>();
+    d_inv_ln[0] = T::one() / (ln * ln);
+    let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
+    let eta = q[0] * (T::one() / q[1]);
+    // Gradients of the local components qᵢₓ, qᵢ_y, pᵢₓ, pᵢ_z.
+    let gq = [
+        [grad_q(g, &qa, 0, 0), grad_q(g, &qa, 0, 1)],
+        [grad_q(g, &qb, 1, 0), grad_q(g, &qb, 1, 1)],
+    ];
+    let gp = [
+        [grad_q(g, &pa, 0, 0), grad_q(g, &pa, 0, 2)],
+        [grad_q(g, &pb, 1, 0), grad_q(g, &pb, 1, 2)],
+    ];
+    let c = twist_coefficients(&q, &qa, &qb, &pa, &pb);
+    let (t, s) = (c.translation, c.spin);
+    // The divisions by q_y and lₙ as products with their reciprocals, taken once (ten
+    // divisions per column were a fifth of the element's tangent, BENCHMARKS.md
+    // session 12); a spin row's factor m_sx/q_y once for the six of them.
+    // (1/lₙ is the spin map's g₁₂.)
+    let (inv_qy, inv_ln) = (T::one() / q[1], g.g12);
+    let spin_factor = ms[0] * inv_qy;
+    let (half, minus_half) = (T::splat(0.5), T::splat(-0.5));
+    // Column by column (every entry in registers), each in the order of the vector
+    // expressions ∇qₓ = ½(∇q₁ₓ + ∇q₂ₓ), ∇q_y = ½(∇q₁_y + ∇q₂_y + ∇p₁_z + ∇p₂_z),
+    // ∇(num/q_y) = (∇num − ∇q_y·num/q_y)/q_y, and the rows of A:
+    //   row 2 = (∇η/lₙ + ∇(1/lₙ)·η)·m_sx + ∇(1/lₙ)·m_sy,
+    //   row 1 = −(∇t/lₙ + ∇(1/lₙ)·t)·m_sx − ∇(1/lₙ)·m_sz  (t = c.translation),
+    //   spin rows ∇(spin coefficient)·m_sx; rows 8 and 7 (node 2's translation) are the
+    // negatives of rows 2 and 1 and follow from them in `to_global`.
+    for col in 0..9 {
+        let dil = d_inv_ln[col];
+        let (gq1x, gq1y) = (gq[0][0][col], gq[0][1][col]);
+        let (gq2x, gq2y) = (gq[1][0][col], gq[1][1][col]);
+        let (gp1x, gp1z) = (gp[0][0][col], gp[0][1][col]);
+        let (gp2x, gp2z) = (gp[1][0][col], gp[1][1][col]);
+        let dqx = (gq1x + gq2x) * half;
+        let dqy = (gq1y + gq2y + gp1z + gp2z) * half;
+        // (∇num − ∇q_y·num/q_y) before the factor 1/q_y.
+        let d_num = |dnum: T, value: T| dnum - dqy * value;
+        let d_eta = d_num(dqx, eta) * inv_qy;
+        let d_trans = d_num((gp1x + gp2x) * half, t) * inv_qy;
+        let row2 = (d_eta * inv_ln + dil * eta) * ms[0] + dil * ms[1];
+        let row1 = (d_trans * inv_ln + dil * t) * (-ms[0]) - dil * ms[2];
+        let spin = [
+            d_num((gq1y + gp1z) * half, s[0][0]) * spin_factor,
+            d_num(gq1x * minus_half, s[0][1]) * spin_factor,
+            d_num(gp1x * minus_half, s[0][2]) * spin_factor,
+            d_num((gq2y + gp2z) * half, s[1][0]) * spin_factor,
+            d_num(gq2x * minus_half, s[1][1]) * spin_factor,
+            d_num(gp2x * minus_half, s[1][2]) * spin_factor,
+        ];
+        k_local[(2, col)] -= row2;
+        k_local[(1, col)] -= row1;
+        for (i, v) in spin.iter().enumerate() {
+            k_local[(3 + i, col)] -= *v;
+        }
+    }
+}
+
+/// Rotate local nodal forces (independent variables) to global axes: `f = E f_local`
+/// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block is the negative of
+/// node 1's.
+#[inline(always)]
+pub(super) fn force_to_global<T: Lane>(
+    kin: &Kinematics<T>,
+    f_local: &Vector9<T>,
+    force: &mut SVector<T, 12>,
+) {
+    let rr = kin.rr;
+    let u1 = rr * f_local.fixed_rows::<3>(0);
+    force.fixed_rows_mut::<3>(0).copy_from(&u1);
+    force
+        .fixed_rows_mut::<3>(3)
+        .copy_from(&(rr * f_local.fixed_rows::<3>(3)));
+    for r in 0..3 {
+        force[6 + r] = -u1[r];
+    }
+    force
+        .fixed_rows_mut::<3>(9)
+        .copy_from(&(rr * f_local.fixed_rows::<3>(6)));
+}
+
+/// Rotate the local tangent (independent variables) to global axes: `K = E K_local Eᵀ`
+/// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block row and column are
+/// the negatives of node 1's.
+#[inline(always)]
+fn tangent_to_global<T: Lane>(
+    kin: &Kinematics<T>,
+    k_local: &Matrix9<T>,
+    tangent: &mut SMatrix<T, 12, 12>,
+) {
+    let rr = kin.rr;
+    let rt = rr.transpose();
+    // Full block of each independent block: u₁, w₁, w₂; u₂ = −u₁ by translation invariance.
+    const FULL: [usize; 3] = [0, 1, 3];
+    for (bi, &fi) in FULL.iter().enumerate() {
+        for (bj, &fj) in FULL.iter().enumerate() {
+            let blk = rr * k_local.fixed_view::<3, 3>(3 * bi, 3 * bj) * rt;
+            put_block(tangent, fi, fj, &blk, false);
+            if bi == 0 {
+                put_block(tangent, 2, fj, &blk, true);
             }
-        }
-        let kh1 = dh1 * ti1;
-        let kh2 = dh2 * ti2;
-        {
-            let mut b = ka.fixed_view_mut::<3, 3>(1, 1);
-            b += kh1;
-        }
-        {
-            let mut b = ka.fixed_view_mut::<3, 3>(4, 4);
-            b += kh2;
-        }
-        ti
-    }
-
-    /// The geometric terms of the chord's rotation (all local, independent rows and columns):
-    /// `N·D − Q·Gᵀ`, with `D` the transverse projector `(I − r₁r₁ᵀ)/lₙ` of the relative
-    /// displacement and `Q` the skew matrices of the nodal force blocks `n = Pᵀm̄ = f_local − r·N`.
-    #[inline(always)]
-    fn add_chord_geometric_stiffness(
-        &self,
-        k_local: &mut Matrix9,
-        g: &SpinMap,
-        f_local: &Vector9,
-        n: f64,
-    ) {
-        let ln = self.kin.ln;
-        for c in 1..3 {
-            k_local[(c, c)] += 1.0 * n / ln;
-        }
-        let nv = [
-            Vector3::new(f_local[0] + n, f_local[1], f_local[2]),
-            f_local.fixed_rows::<3>(3).into_owned(),
-            f_local.fixed_rows::<3>(6).into_owned(),
-        ];
-        subtract_skew_times_spin_map(k_local, g, &nv);
-    }
-
-    /// The variation of the frame's spin map at fixed moments: `K −= A` with
-    /// `A = ∂(G·m_s)/∂p`, `m_s = m̄₁ + m̄₂`, including the variation of the twist row of `Gᵀ`
-    /// through the reference vector q (see [`super::kinematics`]); independent rows and columns.
-    #[inline(always)]
-    fn subtract_frame_spin_variation(
-        &self,
-        k_local: &mut Matrix9,
-        g: &SpinMap,
-        fa: &SVector<f64, 7>,
-    ) {
-        let kin = &self.kin;
-        let ln = kin.ln;
-        let ms = Vector3::new(fa[1] + fa[4], fa[2] + fa[5], fa[3] + fa[6]);
-        // ∇(1/lₙ) = −r/lₙ² with r = ∇lₙ = (−e₀ + e₆) (local).
-        let mut d_inv_ln = Vector9::zeros();
-        d_inv_ln[0] = 1.0 / (ln * ln);
-        let (q, qa, qb, pa, pb) = (kin.q, kin.qn1, kin.qn2, kin.pn1, kin.pn2);
-        let eta = q[0] * (1.0 / q[1]);
-        // Gradients of the local components qᵢₓ, qᵢ_y, pᵢₓ, pᵢ_z.
-        let gq = [
-            [grad_q(g, &qa, 0, 0), grad_q(g, &qa, 0, 1)],
-            [grad_q(g, &qb, 1, 0), grad_q(g, &qb, 1, 1)],
-        ];
-        let gp = [
-            [grad_q(g, &pa, 0, 0), grad_q(g, &pa, 0, 2)],
-            [grad_q(g, &pb, 1, 0), grad_q(g, &pb, 1, 2)],
-        ];
-        let c = twist_coefficients(&q, &qa, &qb, &pa, &pb);
-        let (t, s) = (c.translation, c.spin);
-        // The divisions by q_y and lₙ as products with their reciprocals, taken once (ten
-        // divisions per column were a fifth of the element's tangent, BENCHMARKS.md
-        // session 12); a spin row's factor m_sx/q_y once for the six of them.
-        // (1/lₙ is the spin map's g₁₂.)
-        let (inv_qy, inv_ln) = (1.0 / q[1], g.g12);
-        let spin_factor = ms[0] * inv_qy;
-        // Column by column (every entry in registers), each in the order of the vector
-        // expressions ∇qₓ = ½(∇q₁ₓ + ∇q₂ₓ), ∇q_y = ½(∇q₁_y + ∇q₂_y + ∇p₁_z + ∇p₂_z),
-        // ∇(num/q_y) = (∇num − ∇q_y·num/q_y)/q_y, and the rows of A:
-        //   row 2 = (∇η/lₙ + ∇(1/lₙ)·η)·m_sx + ∇(1/lₙ)·m_sy,
-        //   row 1 = −(∇t/lₙ + ∇(1/lₙ)·t)·m_sx − ∇(1/lₙ)·m_sz  (t = c.translation),
-        //   spin rows ∇(spin coefficient)·m_sx; rows 8 and 7 (node 2's translation) are the
-        // negatives of rows 2 and 1 and follow from them in `to_global`.
-        for col in 0..9 {
-            let dil = d_inv_ln[col];
-            let (gq1x, gq1y) = (gq[0][0][col], gq[0][1][col]);
-            let (gq2x, gq2y) = (gq[1][0][col], gq[1][1][col]);
-            let (gp1x, gp1z) = (gp[0][0][col], gp[0][1][col]);
-            let (gp2x, gp2z) = (gp[1][0][col], gp[1][1][col]);
-            let dqx = (gq1x + gq2x) * 0.5;
-            let dqy = (gq1y + gq2y + gp1z + gp2z) * 0.5;
-            // (∇num − ∇q_y·num/q_y) before the factor 1/q_y.
-            let d_num = |dnum: f64, value: f64| dnum - dqy * value;
-            let d_eta = d_num(dqx, eta) * inv_qy;
-            let d_trans = d_num((gp1x + gp2x) * 0.5, t) * inv_qy;
-            let row2 = (d_eta * inv_ln + dil * eta) * ms[0] + dil * ms[1];
-            let row1 = (d_trans * inv_ln + dil * t) * (-ms[0]) - dil * ms[2];
-            let spin = [
-                d_num((gq1y + gp1z) * 0.5, s[0][0]) * spin_factor,
-                d_num(gq1x * -0.5, s[0][1]) * spin_factor,
-                d_num(gp1x * -0.5, s[0][2]) * spin_factor,
-                d_num((gq2y + gp2z) * 0.5, s[1][0]) * spin_factor,
-                d_num(gq2x * -0.5, s[1][1]) * spin_factor,
-                d_num(gp2x * -0.5, s[1][2]) * spin_factor,
-            ];
-            k_local[(2, col)] -= row2;
-            k_local[(1, col)] -= row1;
-            for (i, v) in spin.iter().enumerate() {
-                k_local[(3 + i, col)] -= v;
+            if bj == 0 {
+                put_block(tangent, fi, 2, &blk, true);
             }
-        }
-    }
-
-    /// Rotate local nodal forces (independent variables) to global axes: `f = E f_local`
-    /// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block is the negative of
-    /// node 1's.
-    #[inline(always)]
-    fn force_to_global(&self, f_local: &Vector9, force: &mut Vector12) {
-        let rr = self.kin.rr;
-        let u1 = rr * f_local.fixed_rows::<3>(0);
-        force.fixed_rows_mut::<3>(0).copy_from(&u1);
-        force
-            .fixed_rows_mut::<3>(3)
-            .copy_from(&(rr * f_local.fixed_rows::<3>(3)));
-        for r in 0..3 {
-            force[6 + r] = -u1[r];
-        }
-        force
-            .fixed_rows_mut::<3>(9)
-            .copy_from(&(rr * f_local.fixed_rows::<3>(6)));
-    }
-
-    /// Rotate the local tangent (independent variables) to global axes: `K = E K_local Eᵀ`
-    /// with `E = diag(R_r, R_r, R_r, R_r)`; node 2's translation block row and column are
-    /// the negatives of node 1's.
-    #[inline(always)]
-    fn tangent_to_global(&self, k_local: &Matrix9, tangent: &mut Matrix12) {
-        let rr = self.kin.rr;
-        let rt = rr.transpose();
-        // Full block of each independent block: u₁, w₁, w₂; u₂ = −u₁ by translation invariance.
-        const FULL: [usize; 3] = [0, 1, 3];
-        for (bi, &fi) in FULL.iter().enumerate() {
-            for (bj, &fj) in FULL.iter().enumerate() {
-                let blk = rr * k_local.fixed_view::<3, 3>(3 * bi, 3 * bj) * rt;
-                put_block(tangent, fi, fj, &blk, false);
-                if bi == 0 {
-                    put_block(tangent, 2, fj, &blk, true);
-                }
-                if bj == 0 {
-                    put_block(tangent, fi, 2, &blk, true);
-                }
-                if bi == 0 && bj == 0 {
-                    put_block(tangent, 2, 2, &blk, false);
-                }
+            if bi == 0 && bj == 0 {
+                put_block(tangent, 2, 2, &blk, false);
             }
         }
     }
 }
 
-/// Gradient (local, at the independent variables of [`crate::fem::element::spin_map`]) of the local component j
-/// of a nodal vector vᵢ (an axis of node i's triad): `∇v_ij = G·(e_j × v̂ᵢ) + Wᵢ·(v̂ᵢ × e_j)`.
+/// Gradient (local, at the independent variables of [`crate::fem::element::spin_map`]) of
+/// the local component j of a nodal vector vᵢ (an axis of node i's triad):
+/// `∇v_ij = G·(e_j × v̂ᵢ) + Wᵢ·(v̂ᵢ × e_j)`.
 #[inline(always)]
-fn grad_q(g: &SpinMap, qi: &Vector3<f64>, node: usize, j: usize) -> Vector9 {
-    let e = Vector3::ith(j, 1.0);
+fn grad_q<T: Lane>(g: &SpinMap<T>, qi: &Vector3<T>, node: usize, j: usize) -> Vector9<T> {
+    let mut e = zeros::<T, 3, 1>();
+    e[j] = T::one();
     let mut grad = g.g_times(&e.cross(qi));
     let w = qi.cross(&e);
     let o = 3 + 3 * node;
@@ -363,10 +418,10 @@ fn grad_q(g: &SpinMap, qi: &Vector3<f64>, node: usize, j: usize) -> Vector9 {
 /// The local spin forces `f_a = B_aᵀ·f_l` of the local forces `f_l = [N, m₁, m₂]`,
 /// `B_a = diag(1, T₁⁻¹, T₂⁻¹)` with `ti` the inverse tangents of the two end rotations.
 #[inline(always)]
-fn spin_force(local_force: &SVector<f64, 7>, ti: &[Matrix3<f64>; 2]) -> SVector<f64, 7> {
-    let m1 = local_force.fixed_rows::<3>(1).into_owned();
-    let m2 = local_force.fixed_rows::<3>(4).into_owned();
-    let mut fa = SVector::<f64, 7>::zeros();
+fn spin_force<T: Lane>(local_force: &SVector<T, 7>, ti: &[Matrix3<T>; 2]) -> SVector<T, 7> {
+    let m1 = rows3(local_force.as_slice(), 1);
+    let m2 = rows3(local_force.as_slice(), 4);
+    let mut fa = zeros::<T, 7, 1>();
     fa[0] = local_force[0];
     fa.fixed_rows_mut::<3>(1)
         .copy_from(&(ti[0].transpose() * m1));
@@ -379,7 +434,13 @@ fn spin_force(local_force: &SVector<f64, 7>, ti: &[Matrix3<f64>; 2]) -> SVector<
 /// unary minus on an nalgebra matrix compiles to a slow element-wise loop, BENCHMARKS.md
 /// session 4).
 #[inline(always)]
-fn put_block(tangent: &mut Matrix12, fi: usize, fj: usize, blk: &Matrix3<f64>, negative: bool) {
+fn put_block<T: Lane>(
+    tangent: &mut SMatrix<T, 12, 12>,
+    fi: usize,
+    fj: usize,
+    blk: &Matrix3<T>,
+    negative: bool,
+) {
     let mut dst = tangent.fixed_view_mut::<3, 3>(3 * fi, 3 * fj);
     if negative {
         for (d, x) in dst.iter_mut().zip(blk.iter()) {
@@ -388,4 +449,11 @@ fn put_block(tangent: &mut Matrix12, fi: usize, fj: usize, blk: &Matrix3<f64>, n
     } else {
         dst.copy_from(blk);
     }
+}
+
+/// Entries `o..o + 3` of `v` as a 3-vector (nalgebra's `into_owned` of a view copies through
+/// an iterator, a store loop for a 32-byte scalar).
+#[inline(always)]
+fn rows3<T: Lane>(v: &[T], o: usize) -> Vector3<T> {
+    Vector3::new(v[o], v[o + 1], v[o + 2])
 }
