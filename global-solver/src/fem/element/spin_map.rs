@@ -85,7 +85,9 @@ impl<T: Lane> SpinMap<T> {
 /// `−e₀ + e₆` and the nodal spins).
 #[inline(always)]
 pub(crate) fn b_transpose_times<T: Lane>(g: &SpinMap<T>, f: &SVector<T, 7>) -> Vector9<T> {
-    let ms = f.fixed_rows::<3>(1) + f.fixed_rows::<3>(4);
+    // The sum of the two moment blocks entry by entry (nalgebra's sum of two views copies
+    // the first through an iterator: a store loop for a 32-byte scalar).
+    let ms = Vector3::new(f[1] + f[4], f[2] + f[5], f[3] + f[6]);
     let mut out = zeros();
     out[0] = -f[0];
     out[1] = -(g.g01 * ms[0] + g.g21 * ms[2]);
@@ -106,7 +108,13 @@ pub(crate) fn b_transpose_times<T: Lane>(g: &SpinMap<T>, f: &SVector<T, 7>) -> V
 /// matrix form.
 #[inline(always)]
 pub(crate) fn b_transpose_k_b<T: Lane>(g: &SpinMap<T>, k: &SMatrix<T, 7, 7>) -> Matrix9<T> {
-    let ksum = k.fixed_columns::<3>(1) + k.fixed_columns::<3>(4);
+    // K₋,₁..₃ + K₋,₄..₆ entry by entry (as in `b_transpose_times`).
+    let mut ksum = zeros::<T, 7, 3>();
+    for c in 0..3 {
+        for r in 0..7 {
+            ksum[(r, c)] = k[(r, 1 + c)] + k[(r, 4 + c)];
+        }
+    }
     let mut out = zeros();
     for c in 0..9 {
         let y = k_times_b_column(g, k, &ksum, c);
