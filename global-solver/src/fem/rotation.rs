@@ -181,13 +181,20 @@ pub(crate) fn inverse_tangent_and_derivative_with<T: Lane>(
     (a, b, da, db): (T, T, T, T),
 ) -> (Matrix3<T>, Matrix3<T>) {
     let half = T::splat(0.5);
-    let t = identity::<T>() * a + theta * theta.transpose() * b - skew_of(theta) * half;
+    let tt = outer(theta, theta);
+    let t = identity::<T>() * a + tt * b - skew_of(theta) * half;
     let tm = theta.dot(m);
-    let d = m * theta.transpose() * da
-        + theta * theta.transpose() * (db * tm)
-        + (theta * m.transpose() + identity::<T>() * tm) * b
+    let d = outer(m, theta) * da + tt * (db * tm) + (outer(theta, m) + identity::<T>() * tm) * b
         - skew_of(m) * half;
     (t, d)
+}
+
+/// The outer product `a·bᵀ`, entry by entry: nalgebra's `a * b.transpose()` bit for bit
+/// (one product per entry), inlined (nalgebra's generic product was an out-of-line call for
+/// the four-lane scalar).
+#[inline(always)]
+fn outer<T: Lane>(a: &Vector3<T>, b: &Vector3<T>) -> Matrix3<T> {
+    Matrix3::from_fn(|i, j| a[i] * b[j])
 }
 
 /// The 3×3 identity (nalgebra's `identity()` fills through an iterator: a store loop for a

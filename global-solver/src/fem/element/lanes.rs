@@ -112,17 +112,17 @@ pub(crate) fn zeros<T: Lane, const R: usize, const C: usize>() -> SMatrix<T, R, 
     SMatrix::from_data(nalgebra::ArrayStorage([[T::zero(); R]; C]))
 }
 
-/// The fixed-size matrix of lanes whose lane `k` is `m[k]`, entry by entry.
+/// The fixed-size matrix of lanes whose lane `k` is `m[k]`, entry by entry, into `out`
+/// (held by the caller: neither zeroed nor copied per call).
 #[inline(always)]
-pub(crate) fn pack<const R: usize, const C: usize>(
+pub(crate) fn pack_into<const R: usize, const C: usize>(
+    out: &mut SMatrix<F64x4, R, C>,
     m: [&SMatrix<f64, R, C>; LANES],
-) -> SMatrix<F64x4, R, C> {
-    let mut out = zeros::<F64x4, R, C>();
+) {
     let s = m.map(|m| m.as_slice());
     for (i, o) in out.as_mut_slice().iter_mut().enumerate() {
         *o = F64x4([s[0][i], s[1][i], s[2][i], s[3][i]]);
     }
-    out
 }
 
 /// Lane `k` of a fixed-size matrix of lanes into `out[k]`, for every lane.

@@ -106,8 +106,21 @@ pub(crate) fn b_transpose_times<T: Lane>(g: &SpinMap<T>, f: &SVector<T, 7>) -> V
 /// ([`k_times_b_column`]) and turned into the same column of `Bᵀ·Y` at once, so `Y` is never
 /// stored (nor zeroed) as a 7×9 matrix; every entry is the same expression as in the
 /// matrix form.
-#[inline(always)]
+#[cfg(test)] // the kernels write into their scratch ([`b_transpose_k_b_into`])
 pub(crate) fn b_transpose_k_b<T: Lane>(g: &SpinMap<T>, k: &SMatrix<T, 7, 7>) -> Matrix9<T> {
+    let mut out = zeros();
+    b_transpose_k_b_into(g, k, &mut out);
+    out
+}
+
+/// [`b_transpose_k_b`] into `out` (every entry written: a caller's buffer is neither zeroed
+/// nor copied; for the four-lane scalar that copy was 2.6 kB per group of elements).
+#[inline(always)]
+pub(crate) fn b_transpose_k_b_into<T: Lane>(
+    g: &SpinMap<T>,
+    k: &SMatrix<T, 7, 7>,
+    out: &mut Matrix9<T>,
+) {
     // K₋,₁..₃ + K₋,₄..₆ entry by entry (as in `b_transpose_times`).
     let mut ksum = zeros::<T, 7, 3>();
     for c in 0..3 {
@@ -115,7 +128,6 @@ pub(crate) fn b_transpose_k_b<T: Lane>(g: &SpinMap<T>, k: &SMatrix<T, 7, 7>) -> 
             ksum[(r, c)] = k[(r, 1 + c)] + k[(r, 4 + c)];
         }
     }
-    let mut out = zeros();
     for c in 0..9 {
         let y = k_times_b_column(g, k, &ksum, c);
         let ysum = [y[1] + y[4], y[2] + y[5], y[3] + y[6]];
@@ -127,7 +139,6 @@ pub(crate) fn b_transpose_k_b<T: Lane>(g: &SpinMap<T>, k: &SMatrix<T, 7, 7>) -> 
             out[(6 + i, c)] = y[4 + i] - g.spin[1][i] * ysum[0];
         }
     }
-    out
 }
 
 /// Column `c` (an independent variable) of `Y = K·B = K·S − (K₋,₁..₃ + K₋,₄..₆)·Gᵀ`, with

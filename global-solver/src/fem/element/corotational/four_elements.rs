@@ -9,33 +9,73 @@
 //! across four elements every operation is one 4-lane operation. (Run on nalgebra's generic
 //! code the lanes load and store their operands: −11 % of the kernel's instructions, not 4×.)
 
-use super::global_transform::{force_and_tangent_to_global, part_force_to_global};
+use super::global_transform::{force_and_tangent_to_global, part_force_to_global, TangentScratch};
 use super::{
     frame_and_local_response, write_global, CorotatedFrame, ElementNodes, ElementResponse,
     Kinematics, LocalForce,
 };
-use crate::fem::element::lanes::{pack, pack1, unpack, zeros, F64x4, LANES};
+use crate::fem::element::lanes::{pack1, pack_into, unpack, zeros, F64x4, LANES};
 use crate::fem::element::local::LocalProperties;
 use crate::fem::evaluation::Want;
 use crate::fem::rotation::{inverse_tangent_and_derivative_with, tangent_coefficients};
 use crate::fem::section_law::SectionState;
 use crate::fem::state::GAUSS_POINTS;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+use num_traits::Zero;
 
-impl Kinematics {
-    /// The kinematics of four elements, lane `k` element `kin[k]`'s.
+impl Kinematics<F64x4> {
+    /// The kinematics of four elements into `self`, lane `k` element `kin[k]`'s.
     #[inline(always)]
-    fn pack(kin: [&Kinematics; LANES]) -> Kinematics<F64x4> {
-        Kinematics {
-            ln: pack1(kin.map(|k| k.ln)),
-            rr: pack(kin.map(|k| &k.rr)),
-            theta1: pack(kin.map(|k| &k.theta1)),
-            theta2: pack(kin.map(|k| &k.theta2)),
-            q: pack(kin.map(|k| &k.q)),
-            qn1: pack(kin.map(|k| &k.qn1)),
-            qn2: pack(kin.map(|k| &k.qn2)),
-            pn1: pack(kin.map(|k| &k.pn1)),
-            pn2: pack(kin.map(|k| &k.pn2)),
+    fn pack_from(&mut self, kin: [&Kinematics; LANES]) {
+        self.ln = pack1(kin.map(|k| k.ln));
+        pack_into(&mut self.rr, kin.map(|k| &k.rr));
+        pack_into(&mut self.theta1, kin.map(|k| &k.theta1));
+        pack_into(&mut self.theta2, kin.map(|k| &k.theta2));
+        pack_into(&mut self.q, kin.map(|k| &k.q));
+        pack_into(&mut self.qn1, kin.map(|k| &k.qn1));
+        pack_into(&mut self.qn2, kin.map(|k| &k.qn2));
+        pack_into(&mut self.pn1, kin.map(|k| &k.pn1));
+        pack_into(&mut self.pn2, kin.map(|k| &k.pn2));
+    }
+}
+
+/// The four-lane transformation's inputs and outputs, held by the caller across groups
+/// (every entry is overwritten by each group: zeroed once, not per group, and packed in
+/// place; a 4.6 kB zero matrix and the packed inputs' copies per group were a fifth of the
+/// kernel's instructions).
+pub(crate) struct LaneOutputs {
+    kin: Kinematics<F64x4>,
+    local_force: SVector<F64x4, 7>,
+    local_tangent: SMatrix<F64x4, 7, 7>,
+    part: SVector<F64x4, 7>,
+    force: SVector<F64x4, 12>,
+    tangent: SMatrix<F64x4, 12, 12>,
+    part_force: SVector<F64x4, 12>,
+    scratch: TangentScratch<F64x4>,
+}
+
+impl LaneOutputs {
+    /// Zeroed work space.
+    pub(crate) fn new() -> Self {
+        LaneOutputs {
+            kin: Kinematics {
+                ln: F64x4::zero(),
+                rr: zeros(),
+                theta1: zeros(),
+                theta2: zeros(),
+                q: zeros(),
+                qn1: zeros(),
+                qn2: zeros(),
+                pn1: zeros(),
+                pn2: zeros(),
+            },
+            local_force: zeros(),
+            local_tangent: zeros(),
+            part: zeros(),
+            force: zeros(),
+            tangent: zeros(),
+            part_force: zeros(),
+            scratch: TangentScratch::new(),
         }
     }
 }
@@ -57,6 +97,7 @@ pub(crate) fn element_responses_with_x4<N: FnOnce() -> ElementNodes>(
     states: [States<'_>; LANES],
     extra: [Option<&LocalForce>; LANES],
     mut r: [&mut ElementResponse; LANES],
+    out: &mut LaneOutputs,
 ) {
     let mut frames = [None; LANES];
     for (k, ((n, s), r)) in nodes.into_iter().zip(states).zip(r.iter_mut()).enumerate() {
@@ -80,11 +121,11 @@ pub(crate) fn element_responses_with_x4<N: FnOnce() -> ElementNodes>(
                 )
             });
             let parts = x.map(|x| &x.force);
-            transform_x4(&frames, &pairs, Some(parts), r);
+            transform_x4(&frames, &pairs, Some(parts), r, out);
         }
         [None, None, None, None] => {
             let pairs: [_; LANES] = std::array::from_fn(|k| (r[k].local.force, r[k].local.tangent));
-            transform_x4(&frames, &pairs, None, r);
+            transform_x4(&frames, &pairs, None, r, out);
         }
         _ => {
             for ((f, x), r) in frames.iter().zip(extra).zip(r) {
@@ -102,30 +143,30 @@ fn transform_x4(
     pairs: &[(SVector<f64, 7>, SMatrix<f64, 7, 7>); LANES],
     parts: Option<[&SVector<f64, 7>; LANES]>,
     mut r: [&mut ElementResponse; LANES],
+    out: &mut LaneOutputs,
 ) {
     riser_shared::simd::dispatch(
         #[inline(always)]
         || {
-            let kin = Kinematics::pack(frames.each_ref().map(|f| &f.kin));
-            let local_force = pack(pairs.each_ref().map(|p| &p.0));
-            let ends = end_spin_maps_x4(frames, &kin, &local_force);
-            let local_tangent = pack(pairs.each_ref().map(|p| &p.1));
-            let mut force = zeros::<F64x4, 12, 1>();
-            let mut tangent = zeros::<F64x4, 12, 12>();
+            out.kin.pack_from(frames.each_ref().map(|f| &f.kin));
+            pack_into(&mut out.local_force, pairs.each_ref().map(|p| &p.0));
+            pack_into(&mut out.local_tangent, pairs.each_ref().map(|p| &p.1));
+            let kin = &out.kin;
+            let ends = end_spin_maps_x4(frames, kin, &out.local_force);
             let g = force_and_tangent_to_global(
-                &kin,
+                kin,
                 &ends,
-                (&local_force, &local_tangent),
-                (&mut force, &mut tangent),
+                (&out.local_force, &out.local_tangent),
+                (&mut out.force, &mut out.tangent),
+                &mut out.scratch,
             );
-            unpack(&force, r.each_mut().map(|r| &mut r.force));
-            unpack(&tangent, r.each_mut().map(|r| &mut r.tangent));
+            unpack(&out.force, r.each_mut().map(|r| &mut r.force));
+            unpack(&out.tangent, r.each_mut().map(|r| &mut r.tangent));
             match parts {
                 Some(p) => {
-                    let part = pack(p);
-                    let mut part_force = zeros::<F64x4, 12, 1>();
-                    part_force_to_global(&kin, &g, &ends.0, &part, &mut part_force);
-                    unpack(&part_force, r.each_mut().map(|r| &mut r.extra_force));
+                    pack_into(&mut out.part, p);
+                    part_force_to_global(kin, &g, &ends.0, &out.part, &mut out.part_force);
+                    unpack(&out.part_force, r.each_mut().map(|r| &mut r.extra_force));
                 }
                 None => {
                     for r in r.iter_mut() {
@@ -268,6 +309,7 @@ mod tests {
                         states,
                         with,
                         r.each_mut(),
+                        &mut LaneOutputs::new(),
                     );
                 } else {
                     for k in 0..LANES {

@@ -8,7 +8,8 @@ use super::{
 };
 use crate::fem::element::lanes::{zeros, Lane};
 use crate::fem::element::spin_map::{
-    b_transpose_k_b, b_transpose_times, subtract_skew_times_spin_map, Matrix9, SpinMap, Vector9,
+    b_transpose_k_b_into, b_transpose_times, subtract_skew_times_spin_map, Matrix9, SpinMap,
+    Vector9,
 };
 use crate::fem::rotation::{inverse_tangent, inverse_tangent_and_derivative};
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
@@ -101,6 +102,7 @@ impl CorotatedFrame {
                     &ends,
                     (local_force, local_tangent),
                     (force, tangent),
+                    &mut TangentScratch::new(),
                 );
                 part(&g, &ends.0);
             },
@@ -183,18 +185,39 @@ pub(super) fn force_and_tangent_to_global<T: Lane>(
     (ti, dh): &([Matrix3<T>; 2], [Matrix3<T>; 2]),
     (local_force, local_tangent): (&SVector<T, 7>, &SMatrix<T, 7, 7>),
     (force, tangent): (&mut SVector<T, 12>, &mut SMatrix<T, 12, 12>),
+    scratch: &mut TangentScratch<T>,
 ) -> SpinMap<T> {
+    let TangentScratch { ka, k_local } = scratch;
     let mut fa = zeros::<T, 7, 1>();
-    let mut ka = zeros::<T, 7, 7>();
-    spin_force_and_tangent((ti, dh), local_force, local_tangent, &mut fa, &mut ka);
+    spin_force_and_tangent((ti, dh), local_force, local_tangent, &mut fa, ka);
     let g = spin_coefficients(kin);
     let f_local = b_transpose_times(&g, &fa);
-    let mut k_local = b_transpose_k_b(&g, &ka);
-    add_chord_geometric_stiffness(kin, &mut k_local, &g, &f_local, fa[0]);
-    subtract_frame_spin_variation(kin, &mut k_local, &g, &fa);
+    b_transpose_k_b_into(&g, ka, k_local);
+    add_chord_geometric_stiffness(kin, k_local, &g, &f_local, fa[0]);
+    subtract_frame_spin_variation(kin, k_local, &g, &fa);
     force_to_global(kin, &f_local, force);
-    tangent_to_global(kin, &k_local, tangent);
+    tangent_to_global(kin, k_local, tangent);
     g
+}
+
+/// The intermediate matrices of [`force_and_tangent_to_global`], the spin tangent `K_a`
+/// (7×7) and the local tangent on the independent variables (9×9): every entry is written
+/// before it is read, so a caller's scratch is reused as it is (four elements' are 1.5 and
+/// 2.6 kB).
+pub(super) struct TangentScratch<T> {
+    ka: SMatrix<T, 7, 7>,
+    k_local: Matrix9<T>,
+}
+
+impl<T: Lane> TangentScratch<T> {
+    /// Zeroed scratch.
+    #[inline(always)]
+    pub(super) fn new() -> Self {
+        TangentScratch {
+            ka: zeros(),
+            k_local: zeros(),
+        }
+    }
 }
 
 /// The global force of a local force `part` with the frame's spin map `g` and the ends'
@@ -239,15 +262,14 @@ fn spin_force_and_tangent<T: Lane>(
             ka.fixed_view_mut::<3, 3>(oa, ob).copy_from(&blk);
         }
     }
-    let kh1 = dh[0] * ti[0];
-    let kh2 = dh[1] * ti[1];
-    {
-        let mut b = ka.fixed_view_mut::<3, 3>(1, 1);
-        b += kh1;
-    }
-    {
-        let mut b = ka.fixed_view_mut::<3, 3>(4, 4);
-        b += kh2;
+    for (e, (h, t)) in dh.iter().zip(ti).enumerate() {
+        let kh = h * t;
+        let o = 1 + 3 * e;
+        for j in 0..3 {
+            for i in 0..3 {
+                ka[(o + i, o + j)] += kh[(i, j)];
+            }
+        }
     }
 }
 
