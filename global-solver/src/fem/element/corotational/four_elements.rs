@@ -3,11 +3,13 @@
 //! ([`super::global_transform::force_and_tangent_to_global`]) in the four lanes of
 //! [`F64x4`], each lane bit for bit the element's own transformation.
 //!
-//! The transformation is the largest kernel of a tangent evaluation (≈ 13 % of a linear
-//! time step, BENCHMARKS.md session 19): about 2 000 flops on 7×7 and 9×9 matrices per
-//! element, mostly in dependent scalar chains that vectorise poorly within one element;
-//! across four elements every operation is one 4-lane operation. (Run on nalgebra's generic
-//! code the lanes load and store their operands: −11 % of the kernel's instructions, not 4×.)
+//! The transformation is the largest kernel of a tangent evaluation (≈ 12 % of a linear
+//! time step one element at a time, BENCHMARKS.md session 19): about 2 000 flops on 7×7 and
+//! 9×9 matrices per element, mostly in dependent scalar chains that vectorise poorly within
+//! one element; across four elements every operation is one 4-lane operation. The inputs,
+//! outputs and intermediate matrices of the four live in the caller's [`LaneOutputs`]
+//! (packed in place, never zeroed or copied per group): −49 % of the kernel's instructions.
+//! Not 4×: nalgebra's generic code still loads and stores a lane type's operands.
 
 use super::global_transform::{force_and_tangent_to_global, part_force_to_global, TangentScratch};
 use super::{
