@@ -99,22 +99,22 @@ pub(crate) fn b_transpose_times<T: Lane>(g: &SpinMap<T>, f: &SVector<T, 7>) -> V
     out
 }
 
-/// `Bᵀ·K·B` (independent rows and columns) for a 7×7 `K` without forming `B`:
-/// `Y = K·B = K·S − (K₋,₁..₃ + K₋,₄..₆)·Gᵀ`, then `Bᵀ·Y = Sᵀ·Y − G·(Y₁..₃,₋ + Y₄..₆,₋)`, each
-/// column (row) of `Gᵀ` by its non-zero entries: about 340 flops instead of the 1 400 of the
-/// dense 12-column products. Column by column: each column of `Y` is formed
-/// ([`k_times_b_column`]) and turned into the same column of `Bᵀ·Y` at once, so `Y` is never
-/// stored (nor zeroed) as a 7×9 matrix; every entry is the same expression as in the
-/// matrix form.
-#[cfg(test)] // the kernels write into their scratch ([`b_transpose_k_b_into`])
+/// [`b_transpose_k_b_into`] into a new matrix (the tests' form).
+#[cfg(test)] // the kernels write into their scratch
 pub(crate) fn b_transpose_k_b<T: Lane>(g: &SpinMap<T>, k: &SMatrix<T, 7, 7>) -> Matrix9<T> {
     let mut out = zeros();
     b_transpose_k_b_into(g, k, &mut out);
     out
 }
 
-/// [`b_transpose_k_b`] into `out` (every entry written: a caller's buffer is neither zeroed
-/// nor copied; for the four-lane scalar that copy was 2.6 kB per group of elements).
+/// `Bᵀ·K·B` (independent rows and columns) for a 7×7 `K` without forming `B`, into `out`:
+/// `Y = K·B = K·S − (K₋,₁..₃ + K₋,₄..₆)·Gᵀ`, then `Bᵀ·Y = Sᵀ·Y − G·(Y₁..₃,₋ + Y₄..₆,₋)`, each
+/// column (row) of `Gᵀ` by its non-zero entries: about 340 flops instead of the 1 400 of the
+/// dense 12-column products. Column by column: each column of `Y` is formed
+/// ([`k_times_b_column`]) and turned into the same column of `Bᵀ·Y` at once, so `Y` is never
+/// stored (nor zeroed) as a 7×9 matrix; every entry is the same expression as in the
+/// matrix form. Every entry of `out` is written, so a caller's buffer is neither zeroed nor
+/// copied (for the four-lane scalar that copy was 2.6 kB per group of elements).
 #[inline(always)]
 pub(crate) fn b_transpose_k_b_into<T: Lane>(
     g: &SpinMap<T>,
