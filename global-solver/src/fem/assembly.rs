@@ -6,7 +6,7 @@ use crate::fem::configuration::{Configuration, DOF_PER_NODE};
 use crate::fem::element::lanes::LANES;
 use crate::fem::element::{
     element_response_refreshed, element_response_with, element_responses_with_x4, ElementResponse,
-    LaneOutputs, LocalForce, SectionForces,
+    FourLaneWork, LocalForce, SectionForces,
 };
 use crate::fem::evaluation::Want;
 use crate::fem::line_model::LineModel;
@@ -297,7 +297,7 @@ fn add_elements_in_fours(
 ) -> usize {
     let elements = &mut state.elements;
     let mut r: [ElementResponse; LANES] = std::array::from_fn(|_| ElementResponse::blank());
-    let mut lanes = LaneOutputs::new();
+    let mut lanes = FourLaneWork::new();
     let fours = elements
         .committed
         .chunks_exact(LANES)

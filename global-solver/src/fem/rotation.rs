@@ -11,7 +11,7 @@ use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 
 /// The skew-symmetric matrix `S(a)` with `S(a)·b = a × b`.
 pub fn skew(a: &Vector3<f64>) -> Matrix3<f64> {
-    Matrix3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
+    skew_of(a)
 }
 
 /// `exp(θ̂)` as a unit quaternion (Euler–Rodrigues).
@@ -208,7 +208,7 @@ fn identity<T: Lane>() -> Matrix3<T> {
     i
 }
 
-/// [`skew`] over any scalar.
+/// [`skew`] over any scalar (`f64`, or four elements' lanes).
 #[inline(always)]
 fn skew_of<T: Lane>(a: &Vector3<T>) -> Matrix3<T> {
     let z = T::zero();

@@ -439,4 +439,4 @@ impl CorotatedFrame {
 mod four_elements;
 mod global_transform;
 
-pub(crate) use four_elements::{element_responses_with_x4, LaneOutputs};
+pub(crate) use four_elements::{element_responses_with_x4, FourLaneWork};

@@ -140,9 +140,3 @@ pub(crate) fn unpack<const R: usize, const C: usize>(
         o3[i] = d;
     }
 }
-
-/// The lanes of `x` from scalars.
-#[inline(always)]
-pub(crate) fn pack1(x: [f64; LANES]) -> F64x4 {
-    F64x4(x)
-}

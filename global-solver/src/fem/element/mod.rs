@@ -12,7 +12,7 @@ pub use corotational::{
     element_response, CorotatedFrame, ElementNodes, ElementResponse, Matrix12, Vector12,
 };
 pub(crate) use corotational::{
-    element_response_refreshed, element_response_with, element_responses_with_x4, LaneOutputs,
+    element_response_refreshed, element_response_with, element_responses_with_x4, FourLaneWork,
     LocalForce,
 };
 pub use local::{LocalProperties, GAUSS_XI};

@@ -7,7 +7,7 @@
 //! time step one element at a time, BENCHMARKS.md session 19): about 2 000 flops on 7×7 and
 //! 9×9 matrices per element, mostly in dependent scalar chains that vectorise poorly within
 //! one element; across four elements every operation is one 4-lane operation. The inputs,
-//! outputs and intermediate matrices of the four live in the caller's [`LaneOutputs`]
+//! outputs and intermediate matrices of the four live in the caller's [`FourLaneWork`]
 //! (packed in place, never zeroed or copied per group): −49 % of the kernel's instructions.
 //! Not 4×: nalgebra's generic code still loads and stores a lane type's operands.
 
@@ -16,7 +16,7 @@ use super::{
     frame_and_local_response, write_global, CorotatedFrame, ElementNodes, ElementResponse,
     Kinematics, LocalForce,
 };
-use crate::fem::element::lanes::{pack1, pack_into, unpack, zeros, F64x4, LANES};
+use crate::fem::element::lanes::{pack_into, unpack, zeros, F64x4, LANES};
 use crate::fem::element::local::LocalProperties;
 use crate::fem::evaluation::Want;
 use crate::fem::rotation::{inverse_tangent_and_derivative_with, tangent_coefficients};
@@ -29,7 +29,7 @@ impl Kinematics<F64x4> {
     /// The kinematics of four elements into `self`, lane `k` element `kin[k]`'s.
     #[inline(always)]
     fn pack_from(&mut self, kin: [&Kinematics; LANES]) {
-        self.ln = pack1(kin.map(|k| k.ln));
+        self.ln = F64x4(kin.map(|k| k.ln));
         pack_into(&mut self.rr, kin.map(|k| &k.rr));
         pack_into(&mut self.theta1, kin.map(|k| &k.theta1));
         pack_into(&mut self.theta2, kin.map(|k| &k.theta2));
@@ -41,11 +41,12 @@ impl Kinematics<F64x4> {
     }
 }
 
-/// The four-lane transformation's inputs and outputs, held by the caller across groups
+/// The four-lane transformation's work space: its packed inputs, its outputs and its
+/// intermediate matrices, held by the caller across groups
 /// (every entry is overwritten by each group: zeroed once, not per group, and packed in
 /// place; a 4.6 kB zero matrix and the packed inputs' copies per group were a fifth of the
 /// kernel's instructions).
-pub(crate) struct LaneOutputs {
+pub(crate) struct FourLaneWork {
     kin: Kinematics<F64x4>,
     local_force: SVector<F64x4, 7>,
     local_tangent: SMatrix<F64x4, 7, 7>,
@@ -56,10 +57,10 @@ pub(crate) struct LaneOutputs {
     scratch: TangentScratch<F64x4>,
 }
 
-impl LaneOutputs {
+impl FourLaneWork {
     /// Zeroed work space.
     pub(crate) fn new() -> Self {
-        LaneOutputs {
+        FourLaneWork {
             kin: Kinematics {
                 ln: F64x4::zero(),
                 rr: zeros(),
@@ -99,7 +100,7 @@ pub(crate) fn element_responses_with_x4<N: FnOnce() -> ElementNodes>(
     states: [States<'_>; LANES],
     extra: [Option<&LocalForce>; LANES],
     mut r: [&mut ElementResponse; LANES],
-    out: &mut LaneOutputs,
+    out: &mut FourLaneWork,
 ) {
     let mut frames = [None; LANES];
     for (k, ((n, s), r)) in nodes.into_iter().zip(states).zip(r.iter_mut()).enumerate() {
@@ -145,7 +146,7 @@ fn transform_x4(
     pairs: &[(SVector<f64, 7>, SMatrix<f64, 7, 7>); LANES],
     parts: Option<[&SVector<f64, 7>; LANES]>,
     mut r: [&mut ElementResponse; LANES],
-    out: &mut LaneOutputs,
+    out: &mut FourLaneWork,
 ) {
     riser_shared::simd::dispatch(
         #[inline(always)]
@@ -180,8 +181,8 @@ fn transform_x4(
     )
 }
 
-/// [`super::global_transform::end_spin_maps`] of four elements: the coefficients lane by lane (they branch on the
-/// angle), the matrices in the lanes.
+/// [`super::global_transform::end_spin_maps`] of four elements: the coefficients lane by
+/// lane (they branch on the angle), the matrices in the lanes.
 #[inline(always)]
 fn end_spin_maps_x4(
     frames: &[CorotatedFrame; LANES],
@@ -193,10 +194,10 @@ fn end_spin_maps_x4(
             .each_ref()
             .map(|f| tangent_coefficients(theta(&f.kin).norm()));
         (
-            pack1(c.map(|c| c.0)),
-            pack1(c.map(|c| c.1)),
-            pack1(c.map(|c| c.2)),
-            pack1(c.map(|c| c.3)),
+            F64x4(c.map(|c| c.0)),
+            F64x4(c.map(|c| c.1)),
+            F64x4(c.map(|c| c.2)),
+            F64x4(c.map(|c| c.3)),
         )
     };
     let f = local_force.as_slice();
@@ -311,7 +312,7 @@ mod tests {
                         states,
                         with,
                         r.each_mut(),
-                        &mut LaneOutputs::new(),
+                        &mut FourLaneWork::new(),
                     );
                 } else {
                     for k in 0..LANES {

@@ -178,7 +178,8 @@ pub(super) fn end_spin_maps(
 /// The global force and tangent of the local pair through the frame of `kin`, with the
 /// ends' `(T⁻¹, H)` of [`end_spin_maps`], into `force` and `tangent` (every entry
 /// overwritten); returns the frame's spin map. Generic over the scalar: one element in
-/// `f64`, four in the lanes of [`crate::fem::element::lanes::F64x4`] with each lane's bits those of `f64`.
+/// `f64`, four in the lanes of [`crate::fem::element::lanes::F64x4`] with each lane's bits
+/// those of `f64`.
 #[inline(always)]
 pub(super) fn force_and_tangent_to_global<T: Lane>(
     kin: &Kinematics<T>,
@@ -236,8 +237,9 @@ pub(super) fn part_force_to_global<T: Lane>(
 
 /// Local rotations → local spins (the `B_a` map, `T_s⁻¹` of each end rotation): the
 /// forces `f_a = B_aᵀ·f_l` and the tangent `K_a = B_aᵀ k_l B_a + K_h`, where `K_h = H·T⁻¹`
-/// is the derivative of `T_s⁻ᵀ(θ̄)` at fixed end moments; written into `fa` and `ka` (zero
-/// on entry), with `ti` = `[T₁⁻¹, T₂⁻¹]` and `dh` = `[H₁, H₂]`.
+/// is the derivative of `T_s⁻ᵀ(θ̄)` at fixed end moments; written into `fa` and `ka` (every
+/// entry overwritten: a reused scratch needs no zeroing), with `ti` = `[T₁⁻¹, T₂⁻¹]` and
+/// `dh` = `[H₁, H₂]`.
 #[inline(always)]
 fn spin_force_and_tangent<T: Lane>(
     (ti, dh): (&[Matrix3<T>; 2], &[Matrix3<T>; 2]),
