@@ -23,7 +23,7 @@ pub fn exp_map(theta: &Vector3<f64>) -> UnitQuaternion<f64> {
 /// θ = v·2·atan2(|v|, w)/|v| for q = (w, v), w ≥ 0. For angles up to 14.3° (t = |v|/w ≤ ⅛,
 /// the rotations of an element over a time step and of a co-rotated node) atan(t)/t is
 /// summed as its alternating series to t²⁰ (truncation < t²²/23 < 1e-21; Abramowitz &
-/// Stegun 4.4.42), which costs a tenth of the library's `atan2`; the series needs only
+/// Stegun 4.4.42; [`atan_over_t`]), which costs a tenth of the library's `atan2`; the series needs only
 /// t² = |v|²/w², so that branch takes no square root.
 #[inline]
 pub fn log_map(q: &UnitQuaternion<f64>) -> Vector3<f64> {
@@ -43,7 +43,12 @@ pub fn log_map(q: &UnitQuaternion<f64>) -> Vector3<f64> {
     }
 }
 
-/// atan(t)/t from u = t² ≤ 1/64: Σₖ (−u)ᵏ/(2k + 1), k = 0…10, by Horner's rule.
+/// atan(t)/t from u = t² ≤ 1/64: Σₖ (−u)ᵏ/(2k + 1), k = 0…10, by Estrin's scheme (pairs
+/// `cₖ + cₖ₊₁·u`, combined with u², u⁴, u⁸; Knuth, TAOCP vol. 2, §4.6.4): a chain of 7
+/// dependent operations instead of Horner's 22, whose latency the co-rotated frame's two
+/// `log`s per element waited on (−2.3 % of a linear time step, BENCHMARKS.md session 20).
+/// The terms fall by u ≤ 1/64 each, so the sums are as accurate as Horner's (within 4 ulp
+/// of `atan2`, `log_series_matches_atan2_to_round_off`).
 #[inline(always)]
 fn atan_over_t(u: f64) -> f64 {
     const C: [f64; 11] = [
@@ -59,7 +64,10 @@ fn atan_over_t(u: f64) -> f64 {
         -1.0 / 19.0,
         1.0 / 21.0,
     ];
-    C.iter().rev().fold(0.0, |acc, c| acc * u + c)
+    let (u2, u4) = (u * u, u * u * (u * u));
+    let pair = |k: usize| C[k] + C[k + 1] * u;
+    let low = (pair(0) + pair(2) * u2) + (pair(4) + pair(6) * u2) * u4;
+    low + (pair(8) + C[10] * u2) * (u4 * u4)
 }
 
 /// The unit quaternion of the rotation matrix `r` (orthonormal, det +1): Shepperd's
