@@ -2,14 +2,13 @@
 //! an AVX2 build of a kernel.
 //!
 //! The release build targets baseline x86-64 (SSE2, two `f64` lanes), so that one binary
-//! runs on any x86-64 CPU. The kernels that dominate a time step (the element's force and
-//! tangent (global-solver's transformation of four elements at once, one per lane of a
-//! four-`f64` scalar), the block factorisation of the line matrix, the mass products, the
-//! seabed's Gauss-point tangent, the Morison load, the hysteretic law's slider pass) are
-//! compiled a
-//! second time with AVX2 enabled (four lanes) and chosen at run time when the CPU has it
-//! (`is_x86_feature_detected!`, cached by the standard library), the way faer's `pulp`
-//! dispatches its kernels. A kernel is an `#[inline(always)]` body called through
+//! runs on any x86-64 CPU. The kernels that dominate a time step are compiled a second
+//! time with AVX2 enabled (four lanes): the element's force and tangent (global-solver's
+//! transformation of four elements at once, one per lane of a four-`f64` scalar), the block
+//! factorisation of the line matrix, the mass products, the seabed's Gauss-point tangent,
+//! the Morison load and the hysteretic law's slider pass. The AVX2 build is chosen at run
+//! time when the CPU has it (`is_x86_feature_detected!`, cached by the standard library),
+//! the way faer's `pulp` dispatches its kernels. A kernel is an `#[inline(always)]` body called through
 //! [`dispatch`]: the closure and the body are inlined into both builds, so each build is the
 //! whole kernel (a callee that is not inlined stays in the baseline build).
 //!

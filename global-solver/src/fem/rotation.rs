@@ -22,9 +22,9 @@ pub fn exp_map(theta: &Vector3<f64>) -> UnitQuaternion<f64> {
 /// The rotation vector of `q`, `|θ| ∈ [0, π]` (the principal logarithm):
 /// θ = v·2·atan2(|v|, w)/|v| for q = (w, v), w ≥ 0. For angles up to 14.3° (t = |v|/w ≤ ⅛,
 /// the rotations of an element over a time step and of a co-rotated node) atan(t)/t is
-/// summed as its alternating series to t²⁰ (truncation < t²²/23 < 1e-21; Abramowitz &
-/// Stegun 4.4.42; [`atan_over_t`]), which costs a tenth of the library's `atan2`; the series needs only
-/// t² = |v|²/w², so that branch takes no square root.
+/// summed as its alternating series to t²⁰ ([`atan_over_t`]; truncation < t²²/23 < 1e-21;
+/// Abramowitz & Stegun 4.4.42), which costs a tenth of the library's `atan2`; the series
+/// needs only t² = |v|²/w², so that branch takes no square root.
 #[inline]
 pub fn log_map(q: &UnitQuaternion<f64>) -> Vector3<f64> {
     let (mut w, mut v) = (q.w, q.imag());
@@ -64,7 +64,8 @@ fn atan_over_t(u: f64) -> f64 {
         -1.0 / 19.0,
         1.0 / 21.0,
     ];
-    let (u2, u4) = (u * u, u * u * (u * u));
+    let u2 = u * u;
+    let u4 = u2 * u2;
     let pair = |k: usize| C[k] + C[k + 1] * u;
     let low = (pair(0) + pair(2) * u2) + (pair(4) + pair(6) * u2) * u4;
     low + (pair(8) + C[10] * u2) * (u4 * u4)
